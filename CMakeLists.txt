@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.20)
+project(soft9 VERSION 0.1.0 LANGUAGES C CXX)
+
+# soft9: Direct3D 9 on the CPU. See docs/architecture.md for the layers.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SOFT9_BUILD_TESTS "Build the test suite" ON)
+option(SOFT9_BUILD_SAMPLES "Build the sample programs" ON)
+
+include(GNUInstallDirs)
+find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)
+
+set(SOFT9_WARNINGS -Wall -Wextra)
+
+# ---- libsoft9 -------------------------------------------------------------
+file(GLOB_RECURSE SOFT9_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/api/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/wsi/*.cpp)
+# One set of objects, two libraries: the shared libsoft9 that programs link
+# (only the API exported) and a static copy the unit tests link, so that they
+# can test internal modules (formats, clear, scheduling) directly.
+add_library(soft9_objects OBJECT ${SOFT9_SOURCES})
+target_include_directories(soft9_objects
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+target_compile_options(soft9_objects PRIVATE ${SOFT9_WARNINGS})
+target_compile_definitions(soft9_objects PRIVATE
+  SOFT9_LIBRARY_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
+  SOFT9_LIBRARY_VERSION_MINOR=${PROJECT_VERSION_MINOR}
+  SOFT9_LIBRARY_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+set_target_properties(soft9_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(soft9_objects PUBLIC PNG::PNG Threads::Threads)
+
+add_library(soft9 SHARED $<TARGET_OBJECTS:soft9_objects>)
+add_library(soft9::soft9 ALIAS soft9)
+target_include_directories(soft9 PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(soft9 PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_libraries(soft9 PRIVATE PNG::PNG Threads::Threads)
+target_link_options(soft9 PRIVATE -Wl,--no-undefined)
+
+add_library(soft9_internal STATIC $<TARGET_OBJECTS:soft9_objects>)
+target_include_directories(soft9_internal PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(soft9_internal PUBLIC PNG::PNG Threads::Threads)
+
+# ---- programs ------------------------------------------------------------
+if(SOFT9_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+
+if(SOFT9_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- install: headers, library, pkg-config and CMake package --------------
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(TARGETS soft9 EXPORT soft9Targets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT soft9Targets NAMESPACE soft9:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/soft9)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/soft9Config.cmake.in ${PROJECT_BINARY_DIR}/soft9Config.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/soft9)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/soft9ConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/soft9Config.cmake ${PROJECT_BINARY_DIR}/soft9ConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/soft9)
+configure_file(cmake/soft9.pc.in ${PROJECT_BINARY_DIR}/soft9.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/soft9.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

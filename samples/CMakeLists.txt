@@ -1,0 +1,9 @@
+# Sample programs: plain D3D9 code (they also build for Windows with mingw).
+# `scripts/main.sh` runs each one headless and writes out/<name>.png.
+add_library(soft9_sample_window STATIC common/sample_window.cpp)
+target_include_directories(soft9_sample_window PUBLIC common)
+target_link_libraries(soft9_sample_window PUBLIC soft9)
+
+add_executable(sample_clear clear/clear.cpp)
+target_link_libraries(sample_clear PRIVATE soft9_sample_window)
+target_compile_options(sample_clear PRIVATE ${SOFT9_WARNINGS})

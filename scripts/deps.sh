@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian packages soft9 needs that are missing (as root, or with
+# sudo). Usage: scripts/deps.sh build|test
+set -euo pipefail
+
+build_packages="cmake ninja-build g++ gcc pkg-config libpng-dev zlib1g-dev"
+# The tests also need GoogleTest, clang (warning checks of the headers),
+# python3 and mingw-w64's headers and compiler (the ABI oracle).
+test_packages="$build_packages libgtest-dev clang python3 valgrind gcc-mingw-w64-x86-64 mingw-w64-x86-64-dev"
+
+case "${1:-build}" in
+  build) wanted=$build_packages ;;
+  test) wanted=$test_packages ;;
+  *) echo "usage: $0 build|test" >&2; exit 2 ;;
+esac
+
+missing=""
+for pkg in $wanted; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+    missing="$missing $pkg"
+  fi
+done
+[ -z "$missing" ] && exit 0
+
+echo "installing:$missing"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+# shellcheck disable=SC2086
+$sudo apt-get install -y -qq --no-install-recommends $missing

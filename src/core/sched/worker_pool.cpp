@@ -1,0 +1,130 @@
+#include "core/sched/worker_pool.h"
+
+#include <cstdlib>
+
+namespace soft9 {
+
+namespace {
+// Set while a thread runs a task, so a nested ParallelFor runs inline
+// instead of waiting on the workers it is occupying.
+thread_local bool t_insideTask = false;
+}  // namespace
+
+WorkerPool& WorkerPool::Instance() {
+    static WorkerPool pool;
+    return pool;
+}
+
+WorkerPool::WorkerPool() { StartWorkers(DefaultThreadCount() - 1); }
+
+WorkerPool::~WorkerPool() { StopWorkers(); }
+
+unsigned WorkerPool::DefaultThreadCount() {
+    if (const char* env = std::getenv("SOFT9_THREADS")) {
+        char* end = nullptr;
+        long value = std::strtol(env, &end, 10);
+        if (end != env && *end == '\0' && value > 0)
+            return value > long(kMaxThreads) ? kMaxThreads : unsigned(value);
+    }
+    unsigned cores = std::thread::hardware_concurrency();
+    if (cores == 0) return 1;
+    return cores > kMaxThreads ? kMaxThreads : cores;
+}
+
+unsigned WorkerPool::ThreadCount() const {
+    std::lock_guard<std::mutex> lock(stateMutex_);
+    return threadCount_;
+}
+
+void WorkerPool::SetThreadCount(unsigned count) {
+    if (count == 0) count = DefaultThreadCount();
+    if (count > kMaxThreads) count = kMaxThreads;
+    std::lock_guard<std::mutex> job(jobMutex_);
+    if (count == ThreadCount()) return;
+    StopWorkers();
+    StartWorkers(count - 1);
+}
+
+void WorkerPool::StartWorkers(unsigned workers) {
+    {
+        std::lock_guard<std::mutex> lock(stateMutex_);
+        stopping_ = false;
+        threadCount_ = workers + 1;
+    }
+    workers_.reserve(workers);
+    for (unsigned i = 0; i < workers; ++i) workers_.emplace_back([this] { WorkerLoop(); });
+}
+
+void WorkerPool::StopWorkers() {
+    {
+        std::lock_guard<std::mutex> lock(stateMutex_);
+        stopping_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& worker : workers_) worker.join();
+    workers_.clear();
+}
+
+void WorkerPool::WorkerLoop() {
+    unsigned long long seen = 0;
+    for (;;) {
+        {
+            std::unique_lock<std::mutex> lock(stateMutex_);
+            wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
+            if (stopping_) return;
+            seen = generation_;
+        }
+        RunTasks();
+    }
+}
+
+// Takes tasks of the current job until none is left.
+void WorkerPool::RunTasks() {
+    for (;;) {
+        const std::function<void(unsigned)>* task;
+        unsigned index;
+        {
+            std::lock_guard<std::mutex> lock(stateMutex_);
+            if (task_ == nullptr || nextTask_ >= taskCount_) return;
+            task = task_;
+            index = nextTask_++;
+        }
+        t_insideTask = true;
+        (*task)(index);
+        t_insideTask = false;
+        bool last;
+        {
+            std::lock_guard<std::mutex> lock(stateMutex_);
+            last = ++tasksFinished_ == taskCount_;
+        }
+        if (last) done_.notify_all();
+    }
+}
+
+void WorkerPool::ParallelFor(unsigned count, const std::function<void(unsigned)>& task) {
+    if (count == 0) return;
+    if (count == 1 || t_insideTask) {
+        for (unsigned i = 0; i < count; ++i) task(i);
+        return;
+    }
+    std::lock_guard<std::mutex> job(jobMutex_);
+    if (workers_.empty()) {
+        for (unsigned i = 0; i < count; ++i) task(i);
+        return;
+    }
+    {
+        std::lock_guard<std::mutex> lock(stateMutex_);
+        task_ = &task;
+        taskCount_ = count;
+        nextTask_ = 0;
+        tasksFinished_ = 0;
+        ++generation_;
+    }
+    wake_.notify_all();
+    RunTasks();
+    std::unique_lock<std::mutex> lock(stateMutex_);
+    done_.wait(lock, [&] { return tasksFinished_ == taskCount_; });
+    task_ = nullptr;
+}
+
+}  // namespace soft9
