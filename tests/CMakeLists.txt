@@ -13,4 +13,5 @@ gtest_discover_tests(soft9_unit_tests DISCOVERY_TIMEOUT 60
 
 add_subdirectory(c_api)
 add_subdirectory(abi)
+add_subdirectory(headers)
 add_subdirectory(install)
