@@ -75,5 +75,9 @@ configure_package_config_file(cmake/soft9Config.cmake.in ${PROJECT_BINARY_DIR}/s
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/soft9ConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/soft9Config.cmake ${PROJECT_BINARY_DIR}/soft9ConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/soft9)
+# soft9.pc finds its prefix relative to itself, so an installed tree works
+# wherever `cmake --install --prefix` put it.
+file(RELATIVE_PATH SOFT9_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" SOFT9_PC_TO_PREFIX "${SOFT9_PC_TO_PREFIX}")
 configure_file(cmake/soft9.pc.in ${PROJECT_BINARY_DIR}/soft9.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/soft9.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -8,6 +8,15 @@ namespace {
 // Set while a thread runs a task, so a nested ParallelFor runs inline
 // instead of waiting on the workers it is occupying.
 thread_local bool t_insideTask = false;
+
+// Runs every task on the calling thread, marked as inside a task so that
+// nested calls also stay inline (and never wait on the job mutex we hold).
+void RunInline(unsigned count, const std::function<void(unsigned)>& task) {
+    const bool wasInside = t_insideTask;
+    t_insideTask = true;
+    for (unsigned i = 0; i < count; ++i) task(i);
+    t_insideTask = wasInside;
+}
 }  // namespace
 
 WorkerPool& WorkerPool::Instance() {
@@ -104,12 +113,12 @@ void WorkerPool::RunTasks() {
 void WorkerPool::ParallelFor(unsigned count, const std::function<void(unsigned)>& task) {
     if (count == 0) return;
     if (count == 1 || t_insideTask) {
-        for (unsigned i = 0; i < count; ++i) task(i);
+        RunInline(count, task);
         return;
     }
     std::lock_guard<std::mutex> job(jobMutex_);
     if (workers_.empty()) {
-        for (unsigned i = 0; i < count; ++i) task(i);
+        RunInline(count, task);
         return;
     }
     {

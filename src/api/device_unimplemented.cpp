@@ -1,0 +1,360 @@
+// Device methods that later issues implement. Each keeps its vtable slot
+// and fails cleanly now: D3DERR_INVALIDCALL (out-pointers set to NULL), or
+// the documented "unsupported" answer where D3D9 has one. Each group names
+// the issue that replaces it.
+#include "api/device.h"
+
+namespace soft9 {
+
+// ---- issue 3: resources (textures, buffers, copies, palettes) ----
+
+HRESULT STDMETHODCALLTYPE Device::CreateTexture(UINT /*Width*/, UINT /*Height*/, UINT /*Levels*/, DWORD /*Usage*/,
+                                                D3DFORMAT /*Format*/, D3DPOOL /*Pool*/, IDirect3DTexture9** ppTexture,
+                                                HANDLE* /*pSharedHandle*/) {
+    if (ppTexture) *ppTexture = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::CreateVolumeTexture(UINT /*Width*/, UINT /*Height*/, UINT /*Depth*/, UINT /*Levels*/,
+                                                      DWORD /*Usage*/, D3DFORMAT /*Format*/, D3DPOOL /*Pool*/,
+                                                      IDirect3DVolumeTexture9** ppVolumeTexture,
+                                                      HANDLE* /*pSharedHandle*/) {
+    if (ppVolumeTexture) *ppVolumeTexture = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::CreateCubeTexture(UINT /*EdgeLength*/, UINT /*Levels*/, DWORD /*Usage*/,
+                                                    D3DFORMAT /*Format*/, D3DPOOL /*Pool*/,
+                                                    IDirect3DCubeTexture9** ppCubeTexture, HANDLE* /*pSharedHandle*/) {
+    if (ppCubeTexture) *ppCubeTexture = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::CreateVertexBuffer(UINT /*Length*/, DWORD /*Usage*/, DWORD /*FVF*/, D3DPOOL /*Pool*/,
+                                                     IDirect3DVertexBuffer9** ppVertexBuffer,
+                                                     HANDLE* /*pSharedHandle*/) {
+    if (ppVertexBuffer) *ppVertexBuffer = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::CreateIndexBuffer(UINT /*Length*/, DWORD /*Usage*/, D3DFORMAT /*Format*/,
+                                                    D3DPOOL /*Pool*/, IDirect3DIndexBuffer9** ppIndexBuffer,
+                                                    HANDLE* /*pSharedHandle*/) {
+    if (ppIndexBuffer) *ppIndexBuffer = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::UpdateSurface(IDirect3DSurface9* /*pSourceSurface*/, const RECT* /*pSourceRect*/,
+                                                IDirect3DSurface9* /*pDestinationSurface*/,
+                                                const POINT* /*pDestPoint*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::UpdateTexture(IDirect3DBaseTexture9* /*pSourceTexture*/,
+                                                IDirect3DBaseTexture9* /*pDestinationTexture*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::StretchRect(IDirect3DSurface9* /*pSourceSurface*/, const RECT* /*pSourceRect*/,
+                                              IDirect3DSurface9* /*pDestSurface*/, const RECT* /*pDestRect*/,
+                                              D3DTEXTUREFILTERTYPE /*Filter*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::ColorFill(IDirect3DSurface9* /*pSurface*/, const RECT* /*pRect*/,
+                                            D3DCOLOR /*color*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetTexture(DWORD /*Stage*/, IDirect3DBaseTexture9** ppTexture) {
+    if (ppTexture) *ppTexture = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetTexture(DWORD /*Stage*/, IDirect3DBaseTexture9* /*pTexture*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetPaletteEntries(UINT /*PaletteNumber*/, const PALETTEENTRY* /*pEntries*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetPaletteEntries(UINT /*PaletteNumber*/, PALETTEENTRY* /*pEntries*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetCurrentTexturePalette(UINT /*PaletteNumber*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetCurrentTexturePalette(UINT* /*PaletteNumber*/) { return D3DERR_INVALIDCALL; }
+
+// ---- issue 4: the vertex pipeline (transforms, lights, declarations, streams, draws) ----
+
+HRESULT STDMETHODCALLTYPE Device::SetTransform(D3DTRANSFORMSTATETYPE /*State*/, const D3DMATRIX* /*pMatrix*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetTransform(D3DTRANSFORMSTATETYPE /*State*/, D3DMATRIX* /*pMatrix*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::MultiplyTransform(D3DTRANSFORMSTATETYPE /*State*/, const D3DMATRIX* /*pMatrix*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetMaterial(const D3DMATERIAL9* /*pMaterial*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetMaterial(D3DMATERIAL9* /*pMaterial*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::SetLight(DWORD /*Index*/, const D3DLIGHT9* /*pLight*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetLight(DWORD /*Index*/, D3DLIGHT9* /*pLight*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::LightEnable(DWORD /*Index*/, BOOL /*Enable*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetLightEnable(DWORD /*Index*/, BOOL* /*pEnable*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::SetClipPlane(DWORD /*Index*/, const float* /*pPlane*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetClipPlane(DWORD /*Index*/, float* /*pPlane*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::SetClipStatus(const D3DCLIPSTATUS9* /*pClipStatus*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetClipStatus(D3DCLIPSTATUS9* /*pClipStatus*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::DrawPrimitive(D3DPRIMITIVETYPE /*PrimitiveType*/, UINT /*StartVertex*/,
+                                                UINT /*PrimitiveCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::DrawIndexedPrimitive(D3DPRIMITIVETYPE /*PrimitiveType*/, INT /*BaseVertexIndex*/,
+                                                       UINT /*MinVertexIndex*/, UINT /*NumVertices*/,
+                                                       UINT /*startIndex*/, UINT /*primCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::DrawPrimitiveUP(D3DPRIMITIVETYPE /*PrimitiveType*/, UINT /*PrimitiveCount*/,
+                                                  const void* /*pVertexStreamZeroData*/,
+                                                  UINT /*VertexStreamZeroStride*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE /*PrimitiveType*/, UINT /*MinVertexIndex*/,
+                                                         UINT /*NumVertices*/, UINT /*PrimitiveCount*/,
+                                                         const void* /*pIndexData*/, D3DFORMAT /*IndexDataFormat*/,
+                                                         const void* /*pVertexStreamZeroData*/,
+                                                         UINT /*VertexStreamZeroStride*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::ProcessVertices(UINT /*SrcStartIndex*/, UINT /*DestIndex*/, UINT /*VertexCount*/,
+                                                  IDirect3DVertexBuffer9* /*pDestBuffer*/,
+                                                  IDirect3DVertexDeclaration9* /*pVertexDecl*/, DWORD /*Flags*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::CreateVertexDeclaration(const D3DVERTEXELEMENT9* /*pVertexElements*/,
+                                                          IDirect3DVertexDeclaration9** ppDecl) {
+    if (ppDecl) *ppDecl = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetVertexDeclaration(IDirect3DVertexDeclaration9* /*pDecl*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetVertexDeclaration(IDirect3DVertexDeclaration9** ppDecl) {
+    if (ppDecl) *ppDecl = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetFVF(DWORD /*FVF*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetFVF(DWORD* /*pFVF*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::SetStreamSource(UINT /*StreamNumber*/, IDirect3DVertexBuffer9* /*pStreamData*/,
+                                                  UINT /*OffsetInBytes*/, UINT /*Stride*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetStreamSource(UINT /*StreamNumber*/, IDirect3DVertexBuffer9** ppStreamData,
+                                                  UINT* /*pOffsetInBytes*/, UINT* /*pStride*/) {
+    if (ppStreamData) *ppStreamData = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetStreamSourceFreq(UINT /*StreamNumber*/, UINT /*Setting*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetStreamSourceFreq(UINT /*StreamNumber*/, UINT* /*pSetting*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetIndices(IDirect3DIndexBuffer9* /*pIndexData*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetIndices(IDirect3DIndexBuffer9** ppIndexData) {
+    if (ppIndexData) *ppIndexData = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::DrawRectPatch(UINT /*Handle*/, const float* /*pNumSegs*/,
+                                                const D3DRECTPATCH_INFO* /*pRectPatchInfo*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::DrawTriPatch(UINT /*Handle*/, const float* /*pNumSegs*/,
+                                               const D3DTRIPATCH_INFO* /*pTriPatchInfo*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::DeletePatch(UINT /*Handle*/) { return D3DERR_INVALIDCALL; }
+
+// ---- issue 5: the pixel pipeline (texture stage and sampler states) ----
+
+HRESULT STDMETHODCALLTYPE Device::GetTextureStageState(DWORD /*Stage*/, D3DTEXTURESTAGESTATETYPE /*Type*/,
+                                                       DWORD* /*pValue*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetTextureStageState(DWORD /*Stage*/, D3DTEXTURESTAGESTATETYPE /*Type*/,
+                                                       DWORD /*Value*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetSamplerState(DWORD /*Sampler*/, D3DSAMPLERSTATETYPE /*Type*/, DWORD* /*pValue*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetSamplerState(DWORD /*Sampler*/, D3DSAMPLERSTATETYPE /*Type*/, DWORD /*Value*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::ValidateDevice(DWORD* /*pNumPasses*/) { return D3DERR_INVALIDCALL; }
+
+// ---- issue 6: shaders ----
+
+HRESULT STDMETHODCALLTYPE Device::CreateVertexShader(const DWORD* /*pFunction*/, IDirect3DVertexShader9** ppShader) {
+    if (ppShader) *ppShader = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetVertexShader(IDirect3DVertexShader9* /*pShader*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetVertexShader(IDirect3DVertexShader9** ppShader) {
+    if (ppShader) *ppShader = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetVertexShaderConstantF(UINT /*StartRegister*/, const float* /*pConstantData*/,
+                                                           UINT /*Vector4fCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetVertexShaderConstantF(UINT /*StartRegister*/, float* /*pConstantData*/,
+                                                           UINT /*Vector4fCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetVertexShaderConstantI(UINT /*StartRegister*/, const int* /*pConstantData*/,
+                                                           UINT /*Vector4iCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetVertexShaderConstantI(UINT /*StartRegister*/, int* /*pConstantData*/,
+                                                           UINT /*Vector4iCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetVertexShaderConstantB(UINT /*StartRegister*/, const BOOL* /*pConstantData*/,
+                                                           UINT /*BoolCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetVertexShaderConstantB(UINT /*StartRegister*/, BOOL* /*pConstantData*/,
+                                                           UINT /*BoolCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::CreatePixelShader(const DWORD* /*pFunction*/, IDirect3DPixelShader9** ppShader) {
+    if (ppShader) *ppShader = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetPixelShader(IDirect3DPixelShader9* /*pShader*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::GetPixelShader(IDirect3DPixelShader9** ppShader) {
+    if (ppShader) *ppShader = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetPixelShaderConstantF(UINT /*StartRegister*/, const float* /*pConstantData*/,
+                                                          UINT /*Vector4fCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetPixelShaderConstantF(UINT /*StartRegister*/, float* /*pConstantData*/,
+                                                          UINT /*Vector4fCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetPixelShaderConstantI(UINT /*StartRegister*/, const int* /*pConstantData*/,
+                                                          UINT /*Vector4iCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetPixelShaderConstantI(UINT /*StartRegister*/, int* /*pConstantData*/,
+                                                          UINT /*Vector4iCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetPixelShaderConstantB(UINT /*StartRegister*/, const BOOL* /*pConstantData*/,
+                                                          UINT /*BoolCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::GetPixelShaderConstantB(UINT /*StartRegister*/, BOOL* /*pConstantData*/,
+                                                          UINT /*BoolCount*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+// ---- issue 7: cursors, with real (SDL) windows ----
+
+HRESULT STDMETHODCALLTYPE Device::SetCursorProperties(UINT /*XHotSpot*/, UINT /*YHotSpot*/,
+                                                      IDirect3DSurface9* /*pCursorBitmap*/) {
+    return D3DERR_INVALIDCALL;
+}
+
+void STDMETHODCALLTYPE Device::SetCursorPosition(int /*X*/, int /*Y*/, DWORD /*Flags*/) {}
+
+BOOL STDMETHODCALLTYPE Device::ShowCursor(BOOL /*bShow*/) { return FALSE; }
+
+// ---- issue 8: the rest of the device (additional swap chains, state blocks, queries, dialog box mode) ----
+
+HRESULT STDMETHODCALLTYPE Device::CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS* /*pPresentationParameters*/,
+                                                            IDirect3DSwapChain9** pSwapChain) {
+    if (pSwapChain) *pSwapChain = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::SetDialogBoxMode(BOOL /*bEnableDialogs*/) { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::CreateStateBlock(D3DSTATEBLOCKTYPE /*Type*/, IDirect3DStateBlock9** ppSB) {
+    if (ppSB) *ppSB = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::BeginStateBlock() { return D3DERR_INVALIDCALL; }
+
+HRESULT STDMETHODCALLTYPE Device::EndStateBlock(IDirect3DStateBlock9** ppSB) {
+    if (ppSB) *ppSB = nullptr;
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT STDMETHODCALLTYPE Device::CreateQuery(D3DQUERYTYPE /*Type*/, IDirect3DQuery9** ppQuery) {
+    if (ppQuery) *ppQuery = nullptr;
+    // CreateQuery(type, NULL) asks whether a type is supported:
+    // D3DERR_NOTAVAILABLE is the documented "no".
+    return D3DERR_NOTAVAILABLE;
+}
+
+}  // namespace soft9

@@ -1,0 +1,85 @@
+// IDirect3D9::GetDeviceCaps: one caps set for HAL and REF that claims what
+// soft9 implements after issue 2 (later issues raise it; update these
+// expectations with them).
+#include "direct3d9_test_support.h"
+
+#include <d3d9.h>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace {
+
+using soft9_test::ComPtr;
+
+D3DCAPS9 Caps(IDirect3D9* d3d, D3DDEVTYPE type) {
+    D3DCAPS9 caps;
+    std::memset(&caps, 0xcc, sizeof caps);
+    EXPECT_EQ(d3d->GetDeviceCaps(D3DADAPTER_DEFAULT, type, &caps), D3D_OK);
+    return caps;
+}
+
+TEST(Direct3D9Caps, HalCaps) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    const D3DCAPS9 caps = Caps(d3d.get(), D3DDEVTYPE_HAL);
+    EXPECT_EQ(caps.DeviceType, D3DDEVTYPE_HAL);
+    EXPECT_EQ(caps.AdapterOrdinal, 0u);
+    EXPECT_EQ(caps.PresentationIntervals, DWORD(D3DPRESENT_INTERVAL_IMMEDIATE | D3DPRESENT_INTERVAL_ONE));
+    EXPECT_EQ(caps.DevCaps, DWORD(D3DDEVCAPS_HWTRANSFORMANDLIGHT | D3DDEVCAPS_PUREDEVICE));
+    EXPECT_EQ(caps.NumSimultaneousRTs, 1u);
+    EXPECT_EQ(caps.MaxStreams, 1u);
+    EXPECT_EQ(caps.MaxPointSize, 1.0f);
+    EXPECT_EQ(caps.VertexShaderVersion, DWORD(D3DVS_VERSION(0, 0)));
+    EXPECT_EQ(caps.PixelShaderVersion, DWORD(D3DPS_VERSION(0, 0)));
+    EXPECT_EQ(caps.MasterAdapterOrdinal, 0u);
+    EXPECT_EQ(caps.AdapterOrdinalInGroup, 0u);
+    EXPECT_EQ(caps.NumberOfAdaptersInGroup, 1u);
+    // Nothing is drawn or textured yet: those caps stay zero.
+    EXPECT_EQ(caps.Caps, 0u);
+    EXPECT_EQ(caps.Caps2, 0u);
+    EXPECT_EQ(caps.RasterCaps, 0u);
+    EXPECT_EQ(caps.TextureCaps, 0u);
+    EXPECT_EQ(caps.MaxTextureWidth, 0u);
+    EXPECT_EQ(caps.VertexProcessingCaps, 0u);
+    EXPECT_EQ(caps.MaxActiveLights, 0u);
+    EXPECT_EQ(caps.MaxPrimitiveCount, 0u);
+    EXPECT_EQ(caps.DeclTypes, 0u);
+    EXPECT_EQ(caps.MaxVertexShaderConst, 0u);
+    EXPECT_EQ(caps.VS20Caps.NumTemps, 0);
+    EXPECT_EQ(caps.PS20Caps.NumTemps, 0);
+}
+
+TEST(Direct3D9Caps, RefHasTheSameCaps) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    D3DCAPS9 hal = Caps(d3d.get(), D3DDEVTYPE_HAL);
+    const D3DCAPS9 ref = Caps(d3d.get(), D3DDEVTYPE_REF);
+    EXPECT_EQ(ref.DeviceType, D3DDEVTYPE_REF);
+    hal.DeviceType = D3DDEVTYPE_REF;
+    EXPECT_EQ(std::memcmp(&hal, &ref, sizeof hal), 0);
+}
+
+TEST(Direct3D9Caps, SameForEveryCallAndInterface) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9Ex> ex = soft9_test::MakeD3D9Ex();
+    const D3DCAPS9 a = Caps(d3d.get(), D3DDEVTYPE_HAL);
+    const D3DCAPS9 b = Caps(d3d.get(), D3DDEVTYPE_HAL);
+    const D3DCAPS9 c = Caps(ex.get(), D3DDEVTYPE_HAL);
+    EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);
+    EXPECT_EQ(std::memcmp(&a, &c, sizeof a), 0);
+}
+
+TEST(Direct3D9Caps, InvalidCalls) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    D3DCAPS9 caps;
+    std::memset(&caps, 0xcc, sizeof caps);
+    EXPECT_EQ(d3d->GetDeviceCaps(1, D3DDEVTYPE_HAL, &caps), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->GetDeviceCaps(0, D3DDEVTYPE_HAL, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->GetDeviceCaps(0, D3DDEVTYPE_SW, &caps), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->GetDeviceCaps(0, D3DDEVTYPE(0), &caps), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->GetDeviceCaps(0, D3DDEVTYPE(77), &caps), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->GetDeviceCaps(0, D3DDEVTYPE_NULLREF, &caps), D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(caps.MaxStreams, 0xccccccccu);  // untouched on failure
+}
+
+}  // namespace

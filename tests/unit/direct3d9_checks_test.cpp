@@ -1,0 +1,300 @@
+// CheckDeviceType, CheckDeviceFormat, CheckDepthStencilMatch,
+// CheckDeviceMultiSampleType and CheckDeviceFormatConversion.
+#include "direct3d9_test_support.h"
+
+#include <d3d9.h>
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace {
+
+using soft9_test::ComPtr;
+
+const D3DFORMAT kDisplayFormats[] = {D3DFMT_X8R8G8B8, D3DFMT_R5G6B5, D3DFMT_X1R5G5B5, D3DFMT_A2R10G10B10};
+const D3DFORMAT kBackBufferFormats[] = {D3DFMT_A2R10G10B10, D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8,
+                                        D3DFMT_A1R5G5B5,    D3DFMT_X1R5G5B5, D3DFMT_R5G6B5};
+// Formats that are neither: the table must refuse them as back buffers.
+const D3DFORMAT kOtherFormats[] = {D3DFMT_A4R4G4B4, D3DFMT_X4R4G4B4, D3DFMT_A8B8G8R8, D3DFMT_R8G8B8,
+                                   D3DFMT_P8,       D3DFMT_L8,       D3DFMT_D24S8,    D3DFMT_DXT1,
+                                   D3DFMT_A16B16G16R16F, D3DFORMAT(4242)};
+
+const D3DFORMAT kRenderTargets[] = {D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8,    D3DFMT_R5G6B5,      D3DFMT_A1R5G5B5,
+                                    D3DFMT_X1R5G5B5, D3DFMT_A4R4G4B4,    D3DFMT_X4R4G4B4,    D3DFMT_A8B8G8R8,
+                                    D3DFMT_X8B8G8R8, D3DFMT_A2R10G10B10, D3DFMT_A2B10G10R10};
+const D3DFORMAT kDepthStencils[] = {D3DFMT_D16,     D3DFMT_D16_LOCKABLE, D3DFMT_D15S1,
+                                    D3DFMT_D24S8,   D3DFMT_D24X8,        D3DFMT_D24X4S4,
+                                    D3DFMT_D24FS8,  D3DFMT_D32,          D3DFMT_D32F_LOCKABLE};
+
+// ---- CheckDeviceType ----
+
+TEST(Direct3D9CheckDeviceType, WindowedTable) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (D3DDEVTYPE type : {D3DDEVTYPE_HAL, D3DDEVTYPE_REF}) {
+        for (D3DFORMAT display : kDisplayFormats) {
+            // A2R10G10B10 is a full-screen display format only.
+            const bool desktop = display != D3DFMT_A2R10G10B10;
+            for (D3DFORMAT bb : kBackBufferFormats) {
+                EXPECT_EQ(d3d->CheckDeviceType(0, type, display, bb, TRUE), desktop ? D3D_OK : D3DERR_NOTAVAILABLE)
+                    << display << " " << bb;
+            }
+            EXPECT_EQ(d3d->CheckDeviceType(0, type, display, D3DFMT_UNKNOWN, TRUE),
+                      desktop ? D3D_OK : D3DERR_NOTAVAILABLE);
+            for (D3DFORMAT bb : kOtherFormats) {
+                EXPECT_EQ(d3d->CheckDeviceType(0, type, display, bb, TRUE), D3DERR_NOTAVAILABLE) << bb;
+            }
+        }
+        // Display formats with alpha, or not display formats at all.
+        for (D3DFORMAT display : {D3DFMT_A8R8G8B8, D3DFMT_A1R5G5B5, D3DFMT_UNKNOWN, D3DFMT_A4R4G4B4}) {
+            EXPECT_EQ(d3d->CheckDeviceType(0, type, display, D3DFMT_X8R8G8B8, TRUE), D3DERR_NOTAVAILABLE);
+        }
+    }
+}
+
+TEST(Direct3D9CheckDeviceType, FullscreenTable) {
+    // D3D9's table: the back buffer is the display format or its alpha twin.
+    struct Pair {
+        D3DFORMAT display, backBuffer;
+    };
+    const Pair allowed[] = {{D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8}, {D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8},
+                            {D3DFMT_X1R5G5B5, D3DFMT_X1R5G5B5}, {D3DFMT_X1R5G5B5, D3DFMT_A1R5G5B5},
+                            {D3DFMT_R5G6B5, D3DFMT_R5G6B5},     {D3DFMT_A2R10G10B10, D3DFMT_A2R10G10B10}};
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    std::vector<D3DFORMAT> candidates(std::begin(kBackBufferFormats), std::end(kBackBufferFormats));
+    candidates.insert(candidates.end(), std::begin(kOtherFormats), std::end(kOtherFormats));
+    candidates.push_back(D3DFMT_UNKNOWN);
+    std::vector<D3DFORMAT> displays(std::begin(kDisplayFormats), std::end(kDisplayFormats));
+    displays.push_back(D3DFMT_A8R8G8B8);  // alpha display format: always refused
+    displays.push_back(D3DFMT_A1R5G5B5);
+    for (D3DFORMAT display : displays) {
+        for (D3DFORMAT bb : candidates) {
+            bool ok = false;
+            for (const Pair& p : allowed) ok |= p.display == display && p.backBuffer == bb;
+            EXPECT_EQ(d3d->CheckDeviceType(0, D3DDEVTYPE_HAL, display, bb, FALSE), ok ? D3D_OK : D3DERR_NOTAVAILABLE)
+                << display << " " << bb;
+        }
+    }
+    // The seed's example: full-screen X1R5G5B5 on X1R5G5B5, not R5G6B5.
+    EXPECT_EQ(d3d->CheckDeviceType(0, D3DDEVTYPE_HAL, D3DFMT_X1R5G5B5, D3DFMT_R5G6B5, FALSE), D3DERR_NOTAVAILABLE);
+}
+
+TEST(Direct3D9CheckDeviceType, InvalidCalls) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    EXPECT_EQ(d3d->CheckDeviceType(1, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8, TRUE), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceType(0, D3DDEVTYPE_SW, D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8, TRUE), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceType(0, D3DDEVTYPE(9), D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8, TRUE), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceType(0, D3DDEVTYPE_NULLREF, D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8, TRUE),
+              D3DERR_NOTAVAILABLE);
+}
+
+// ---- CheckDeviceFormat ----
+
+TEST(Direct3D9CheckDeviceFormat, RenderTargets) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (D3DFORMAT display : kDisplayFormats) {
+        for (D3DFORMAT f : kRenderTargets) {
+            EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, display, D3DUSAGE_RENDERTARGET, D3DRTYPE_SURFACE, f),
+                      D3D_OK) << f;
+        }
+    }
+    // 8-bit render targets are refused (the seed), as are 24-bit, depth and
+    // formats soft9 does not render to yet.
+    for (D3DFORMAT f : {D3DFMT_P8, D3DFMT_A8, D3DFMT_L8, D3DFMT_R3G3B2, D3DFMT_R8G8B8, D3DFMT_D24S8, D3DFMT_DXT1,
+                        D3DFMT_A16B16G16R16F, D3DFMT_UNKNOWN}) {
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET,
+                                         D3DRTYPE_SURFACE, f),
+                  D3DERR_NOTAVAILABLE) << f;
+    }
+}
+
+TEST(Direct3D9CheckDeviceFormat, DisplayModeFormatsAreRenderable) {
+    // The seed: the device can render to every enumerated display-mode format.
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (D3DFORMAT f : kDisplayFormats) {
+        ASSERT_GT(d3d->GetAdapterModeCount(0, f), 0u);
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, f, D3DUSAGE_RENDERTARGET, D3DRTYPE_SURFACE, f), D3D_OK);
+    }
+}
+
+TEST(Direct3D9CheckDeviceFormat, DepthStencils) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (D3DFORMAT f : kDepthStencils) {
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_DEPTHSTENCIL, D3DRTYPE_SURFACE, f),
+                  D3D_OK) << f;
+        // A depth format is neither a render target nor a plain surface.
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET, D3DRTYPE_SURFACE, f),
+                  D3DERR_NOTAVAILABLE);
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_SURFACE, f),
+                  D3DERR_NOTAVAILABLE);
+    }
+    for (D3DFORMAT f : kRenderTargets) {
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_DEPTHSTENCIL, D3DRTYPE_SURFACE, f),
+                  D3DERR_NOTAVAILABLE) << f;
+    }
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL,
+                                     D3DRTYPE_SURFACE, D3DFMT_D24S8),
+              D3DERR_NOTAVAILABLE);
+}
+
+TEST(Direct3D9CheckDeviceFormat, PlainSurfaces) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    std::vector<D3DFORMAT> plain(std::begin(kRenderTargets), std::end(kRenderTargets));
+    plain.push_back(D3DFMT_R8G8B8);
+    for (D3DFORMAT f : plain) {
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_REF, D3DFMT_X8R8G8B8, 0, D3DRTYPE_SURFACE, f), D3D_OK) << f;
+        // Dynamic and mipmap usages are for textures.
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_REF, D3DFMT_X8R8G8B8, D3DUSAGE_DYNAMIC, D3DRTYPE_SURFACE, f),
+                  D3DERR_NOTAVAILABLE);
+    }
+    for (D3DFORMAT f : {D3DFMT_P8, D3DFMT_DXT1, D3DFMT_YUY2, D3DFMT_UNKNOWN, D3DFORMAT(4242)}) {
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_SURFACE, f),
+                  D3DERR_NOTAVAILABLE) << f;
+    }
+}
+
+TEST(Direct3D9CheckDeviceFormat, TexturesAndBuffersAreNotYetClaimed) {
+    // Issue 3 implements textures and buffers and claims them in the table.
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (D3DRESOURCETYPE type : {D3DRTYPE_TEXTURE, D3DRTYPE_CUBETEXTURE, D3DRTYPE_VOLUMETEXTURE, D3DRTYPE_VOLUME}) {
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, type, D3DFMT_A8R8G8B8),
+                  D3DERR_NOTAVAILABLE) << type;
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET, type,
+                                         D3DFMT_A8R8G8B8),
+                  D3DERR_NOTAVAILABLE) << type;
+    }
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_VERTEXBUFFER, D3DFMT_VERTEXDATA),
+              D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_INDEXBUFFER, D3DFMT_INDEX16),
+              D3DERR_NOTAVAILABLE);
+    // The query usages (filtering, blending, sRGB...) come with issue 5.
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8,
+                                     D3DUSAGE_RENDERTARGET | D3DUSAGE_QUERY_POSTPIXELSHADER_BLENDING, D3DRTYPE_SURFACE,
+                                     D3DFMT_A8R8G8B8),
+              D3DERR_NOTAVAILABLE);
+}
+
+TEST(Direct3D9CheckDeviceFormat, AdapterFormatMustBeADisplayFormat) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (D3DFORMAT adapterFormat : {D3DFMT_A8R8G8B8, D3DFMT_A1R5G5B5, D3DFMT_A4R4G4B4, D3DFMT_D24S8}) {
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, adapterFormat, D3DUSAGE_RENDERTARGET, D3DRTYPE_SURFACE,
+                                         D3DFMT_A8R8G8B8),
+                  D3DERR_NOTAVAILABLE) << adapterFormat;
+    }
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_UNKNOWN, D3DUSAGE_RENDERTARGET, D3DRTYPE_SURFACE,
+                                     D3DFMT_A8R8G8B8),
+              D3DERR_INVALIDCALL);
+}
+
+TEST(Direct3D9CheckDeviceFormat, InvalidCalls) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    const D3DFORMAT xrgb = D3DFMT_X8R8G8B8;
+    EXPECT_EQ(d3d->CheckDeviceFormat(1, D3DDEVTYPE_HAL, xrgb, 0, D3DRTYPE_SURFACE, xrgb), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_SW, xrgb, 0, D3DRTYPE_SURFACE, xrgb), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE(0), xrgb, 0, D3DRTYPE_SURFACE, xrgb), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, xrgb, 0, D3DRESOURCETYPE(0), xrgb), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, xrgb, 0, D3DRESOURCETYPE(8), xrgb), D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, xrgb, 0x00000004, D3DRTYPE_SURFACE, xrgb),
+              D3DERR_INVALIDCALL);  // not a D3DUSAGE bit
+    // Buffer hints are accepted and do not change the answer.
+    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, xrgb, D3DUSAGE_WRITEONLY, D3DRTYPE_SURFACE, xrgb), D3D_OK);
+}
+
+// ---- CheckDepthStencilMatch ----
+
+TEST(Direct3D9CheckDepthStencilMatch, EveryDepthWithEveryRenderTarget) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (D3DFORMAT rt : kRenderTargets) {
+        for (D3DFORMAT ds : kDepthStencils) {
+            EXPECT_EQ(d3d->CheckDepthStencilMatch(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, rt, ds), D3D_OK) << rt << " " << ds;
+        }
+    }
+    EXPECT_EQ(d3d->CheckDepthStencilMatch(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8, D3DFMT_A8R8G8B8),
+              D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(d3d->CheckDepthStencilMatch(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_D24S8, D3DFMT_D24S8),
+              D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(d3d->CheckDepthStencilMatch(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_P8, D3DFMT_D16),
+              D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(d3d->CheckDepthStencilMatch(0, D3DDEVTYPE_HAL, D3DFMT_A8R8G8B8, D3DFMT_A8R8G8B8, D3DFMT_D16),
+              D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(d3d->CheckDepthStencilMatch(1, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8, D3DFMT_D16),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDepthStencilMatch(0, D3DDEVTYPE_SW, D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8, D3DFMT_D16),
+              D3DERR_INVALIDCALL);
+}
+
+// ---- CheckDeviceMultiSampleType ----
+
+TEST(Direct3D9CheckDeviceMultiSampleType, NoneOnly) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    std::vector<D3DFORMAT> formats(std::begin(kRenderTargets), std::end(kRenderTargets));
+    formats.insert(formats.end(), std::begin(kDepthStencils), std::end(kDepthStencils));
+    for (D3DFORMAT f : formats) {
+        for (BOOL windowed : {TRUE, FALSE}) {
+            DWORD quality = 77;
+            ASSERT_EQ(d3d->CheckDeviceMultiSampleType(0, D3DDEVTYPE_HAL, f, windowed, D3DMULTISAMPLE_NONE, &quality),
+                      D3D_OK) << f;
+            EXPECT_EQ(quality, 1u);
+            EXPECT_EQ(d3d->CheckDeviceMultiSampleType(0, D3DDEVTYPE_REF, f, windowed, D3DMULTISAMPLE_NONE, nullptr),
+                      D3D_OK);
+            for (int type = D3DMULTISAMPLE_NONMASKABLE; type <= D3DMULTISAMPLE_16_SAMPLES; ++type) {
+                quality = 77;
+                EXPECT_EQ(d3d->CheckDeviceMultiSampleType(0, D3DDEVTYPE_HAL, f, windowed, D3DMULTISAMPLE_TYPE(type),
+                                                          &quality),
+                          D3DERR_NOTAVAILABLE) << type;
+                EXPECT_EQ(quality, 77u);
+            }
+        }
+    }
+    EXPECT_EQ(d3d->CheckDeviceMultiSampleType(0, D3DDEVTYPE_HAL, D3DFMT_P8, TRUE, D3DMULTISAMPLE_NONE, nullptr),
+              D3DERR_NOTAVAILABLE);
+}
+
+TEST(Direct3D9CheckDeviceMultiSampleType, InvalidCalls) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    DWORD quality = 0;
+    EXPECT_EQ(d3d->CheckDeviceMultiSampleType(1, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, TRUE, D3DMULTISAMPLE_NONE, &quality),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceMultiSampleType(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, TRUE, D3DMULTISAMPLE_TYPE(17),
+                                              &quality),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceMultiSampleType(0, D3DDEVTYPE_SW, D3DFMT_X8R8G8B8, TRUE, D3DMULTISAMPLE_NONE, &quality),
+              D3DERR_INVALIDDEVICE);
+}
+
+// ---- CheckDeviceFormatConversion ----
+
+TEST(Direct3D9CheckDeviceFormatConversion, AmongTheColorFormats) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    const D3DFORMAT targets[] = {D3DFMT_X1R5G5B5,    D3DFMT_A1R5G5B5,    D3DFMT_R5G6B5,   D3DFMT_R8G8B8,
+                                 D3DFMT_X8R8G8B8,    D3DFMT_A8R8G8B8,    D3DFMT_A2R10G10B10,
+                                 D3DFMT_A2B10G10R10, D3DFMT_A8B8G8R8,    D3DFMT_X8B8G8R8};
+    for (D3DFORMAT src : kBackBufferFormats) {
+        for (D3DFORMAT dst : targets) {
+            EXPECT_EQ(d3d->CheckDeviceFormatConversion(0, D3DDEVTYPE_HAL, src, dst), D3D_OK) << src << " " << dst;
+        }
+        for (D3DFORMAT dst : {D3DFMT_A4R4G4B4, D3DFMT_P8, D3DFMT_D24S8, D3DFMT_UNKNOWN}) {
+            EXPECT_EQ(d3d->CheckDeviceFormatConversion(0, D3DDEVTYPE_HAL, src, dst), D3DERR_NOTAVAILABLE) << dst;
+        }
+    }
+    // Sources must be back buffer formats (FOURCC sources come with issue 3).
+    for (D3DFORMAT src : {D3DFMT_A4R4G4B4, D3DFMT_A8B8G8R8, D3DFMT_R8G8B8, D3DFMT_YUY2, D3DFMT_D16}) {
+        EXPECT_EQ(d3d->CheckDeviceFormatConversion(0, D3DDEVTYPE_HAL, src, D3DFMT_X8R8G8B8), D3DERR_NOTAVAILABLE) << src;
+    }
+    EXPECT_EQ(d3d->CheckDeviceFormatConversion(1, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(d3d->CheckDeviceFormatConversion(0, D3DDEVTYPE_SW, D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8),
+              D3DERR_INVALIDCALL);
+}
+
+// The answers are the same through an IDirect3D9Ex object.
+TEST(Direct3D9Checks, ExObjectAnswersTheSame) {
+    ComPtr<IDirect3D9Ex> ex = soft9_test::MakeD3D9Ex();
+    EXPECT_EQ(ex->CheckDeviceType(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8, FALSE), D3D_OK);
+    EXPECT_EQ(ex->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_DEPTHSTENCIL, D3DRTYPE_SURFACE,
+                                    D3DFMT_D24S8),
+              D3D_OK);
+    EXPECT_EQ(ex->CheckDepthStencilMatch(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8, D3DFMT_D24S8), D3D_OK);
+}
+
+}  // namespace
