@@ -15,11 +15,14 @@
 // promises nothing and soft9 takes no lock.
 #pragma once
 
+#include "api/base_texture.h"
 #include "api/com_object.h"
 
 #include <d3d9.h>
 
+#include <array>
 #include <atomic>
+#include <map>
 #include <mutex>
 
 namespace soft9 {
@@ -44,6 +47,10 @@ class Device final : public IDirect3DDevice9Ex {
 public:
     static constexpr unsigned kMaxRenderTargets = 4;
     static constexpr unsigned kRenderStateCount = 256;
+    // Texture bindings: 16 pixel samplers, D3DDMAPSAMPLER, D3DVERTEXTEXTURESAMPLER0..3.
+    static constexpr unsigned kTextureSlots = 21;
+    // "There is a maximum of 65,536 (0x0000FFFF) palettes" (Texture Palettes).
+    static constexpr UINT kPaletteCount = 65536;
 
     // Makes a device with the implicit swap chain (and automatic depth
     // stencil surface) for already validated and completed parameters.
@@ -299,6 +306,11 @@ private:
     HRESULT CreateOffscreenImpl(UINT width, UINT height, D3DFORMAT format, D3DPOOL pool,
                                 IDirect3DSurface9** surface, HANDLE* sharedHandle, DWORD usage);
     HRESULT ValidateMultiSample(D3DFORMAT format, D3DMULTISAMPLE_TYPE type, DWORD quality) const;
+    // device_textures.cpp: the CreateTexture/CreateCubeTexture/
+    // CreateVolumeTexture rules; fills spec->levels and spec->autoGen.
+    HRESULT ValidateTextureSpec(TextureSpec* spec, UINT requestedLevels) const;
+    // Drops every texture binding (Reset, destruction).
+    void UnbindTextures();
 
     DeviceCreation creation_;
     ComRef<IDirect3D9Ex> d3dRef_;
@@ -312,6 +324,9 @@ private:
     HoldPtr<Surface> renderTargets_[kMaxRenderTargets];
     HoldPtr<Surface> depthStencil_;
     std::atomic<int> defaultPoolResources_{0};
+    HoldPtr<TextureBase> textures_[kTextureSlots];
+    std::map<UINT, std::array<PALETTEENTRY, 256>> palettes_;  // sparse: only the palettes set
+    UINT currentPalette_ = 0;
 
     D3DVIEWPORT9 viewport_{};
     RECT scissorRect_{};

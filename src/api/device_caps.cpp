@@ -5,8 +5,9 @@
 // presented (windowed or full screen, intervals IMMEDIATE and ONE) and read
 // back; it draws nothing yet. Every field below that is 0, or at the minimum
 // D3D9 documents, is raised by the issue that implements it:
-//   issue 3  textures (TextureCaps, MaxTextureWidth/Height, MaxVolumeExtent,
-//            Caps2 dynamic textures / autogen mipmaps, StretchRectFilterCaps)
+//   issue 3  textures: TextureCaps, MaxTextureWidth/Height, MaxVolumeExtent,
+//            MaxTextureAspectRatio, Caps2 (below); StretchRectFilterCaps
+//            belongs with StretchRect
 //   issue 4  vertex pipeline (VertexProcessingCaps, MaxActiveLights,
 //            MaxUserClipPlanes, MaxVertexBlendMatrices, FVFCaps, MaxStreams,
 //            MaxStreamStride, MaxPrimitiveCount, MaxVertexIndex, DeclTypes,
@@ -47,9 +48,36 @@ void FillDeviceCaps(D3DDEVTYPE deviceType, D3DCAPS9* caps) {
     caps->NumSimultaneousRTs = 1;
     caps->MaxPointSize = 1.0f;
 
+    // Resources (issue 3). Textures are plain memory sampled on the CPU, so
+    // soft9 has none of the hardware limits the POW2, NONPOW2CONDITIONAL,
+    // SQUAREONLY, CUBEMAP_POW2 and VOLUMEMAP_POW2 caps describe: mipmapped
+    // 2D, cube and volume textures of any size, alpha in texture formats and
+    // alpha in palettes (PALETTEENTRY::peFlags). Sizes: 8192 texels per side
+    // (what D3D9-era Direct3D 10 hardware reports; a 8192x8192 A32B32G32R32F
+    // level is already 1 GiB) and 2048 per volume side. The aspect ratio is
+    // bounded only by those sizes; D3DCAPS9 documents no "no limit" value, so
+    // it is 8192 (an 8192x1 texture is the widest possible).
+    caps->TextureCaps = D3DPTEXTURECAPS_MIPMAP | D3DPTEXTURECAPS_CUBEMAP | D3DPTEXTURECAPS_VOLUMEMAP |
+                        D3DPTEXTURECAPS_MIPCUBEMAP | D3DPTEXTURECAPS_MIPVOLUMEMAP | D3DPTEXTURECAPS_ALPHA |
+                        D3DPTEXTURECAPS_ALPHAPALETTE;
+    caps->MaxTextureWidth = 8192;
+    caps->MaxTextureHeight = 8192;
+    caps->MaxVolumeExtent = 2048;
+    caps->MaxTextureAspectRatio = 8192;
+    // Dynamic textures lock without stalls; mipmaps are generated on the CPU
+    // for every format that decodes and encodes per texel.
+    caps->Caps2 = D3DCAPS2_DYNAMICTEXTURES | D3DCAPS2_CANAUTOGENMIPMAP;
+
     // No shaders yet: version 0.0 of each type.
     caps->VertexShaderVersion = D3DVS_VERSION(0, 0);
     caps->PixelShaderVersion = D3DPS_VERSION(0, 0);
+
+    // [copies, issue 3] StretchRect (device_copies.cpp) filters with POINT
+    // and LINEAR for minification and magnification, and reads texture
+    // levels as sources (the Direct3D 9 driver table of its reference page).
+    caps->StretchRectFilterCaps = D3DPTFILTERCAPS_MINFPOINT | D3DPTFILTERCAPS_MAGFPOINT |
+                                  D3DPTFILTERCAPS_MINFLINEAR | D3DPTFILTERCAPS_MAGFLINEAR;
+    caps->DevCaps2 |= D3DDEVCAPS2_CAN_STRETCHRECT_FROM_TEXTURES;
 
     // One adapter, its own group.
     caps->MasterAdapterOrdinal = 0;

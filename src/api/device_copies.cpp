@@ -1,24 +1,273 @@
-// Device methods for copies between surfaces: UpdateSurface, StretchRect, ColorFill.
-// issue 3: not implemented yet; each returns D3DERR_INVALIDCALL.
+// Device methods for copies between surfaces: UpdateSurface, StretchRect,
+// ColorFill. The validation follows the D3D9 reference pages of each method
+// (quoted at each function); the pixels move in core/raster (blit.h, clear.h).
 #include "api/device.h"
+#include "api/surface.h"
+#include "core/raster/blit.h"
+#include "core/raster/clear.h"
 
 namespace soft9 {
+namespace {
 
-HRESULT STDMETHODCALLTYPE Device::UpdateSurface(IDirect3DSurface9* /*pSourceSurface*/, const RECT* /*pSourceRect*/,
-                                                IDirect3DSurface9* /*pDestinationSurface*/,
-                                                const POINT* /*pDestPoint*/) {
-    return D3DERR_INVALIDCALL;
+// What a surface is, for the tables of UpdateSurface and StretchRect.
+enum class SurfaceKind {
+    OffscreenPlain,       // CreateOffscreenPlainSurface
+    RenderTarget,         // CreateRenderTarget, back buffers
+    RenderTargetTexture,  // level of a D3DUSAGE_RENDERTARGET texture
+    Texture,              // level of any other texture
+    DepthStencil,         // CreateDepthStencilSurface, the automatic one
+    DepthStencilTexture,  // level of a D3DUSAGE_DEPTHSTENCIL texture
+};
+
+SurfaceKind KindOf(const Surface& surface) {
+    const bool level = surface.LevelOwner() != nullptr;
+    if (surface.IsDepthStencil()) return level ? SurfaceKind::DepthStencilTexture : SurfaceKind::DepthStencil;
+    if (surface.IsRenderTarget()) return level ? SurfaceKind::RenderTargetTexture : SurfaceKind::RenderTarget;
+    return level ? SurfaceKind::Texture : SurfaceKind::OffscreenPlain;
 }
 
-HRESULT STDMETHODCALLTYPE Device::StretchRect(IDirect3DSurface9* /*pSourceSurface*/, const RECT* /*pSourceRect*/,
-                                              IDirect3DSurface9* /*pDestSurface*/, const RECT* /*pDestRect*/,
-                                              D3DTEXTUREFILTERTYPE /*Filter*/) {
-    return D3DERR_INVALIDCALL;
+// The surface behind an application pointer when it is one of `device`'s.
+Surface* OwnSurface(Device* device, IDirect3DSurface9* pointer) {
+    Surface* surface = Surface::FromInterface(pointer);
+    return surface && surface->OwningDevice() == device ? surface : nullptr;
 }
 
-HRESULT STDMETHODCALLTYPE Device::ColorFill(IDirect3DSurface9* /*pSurface*/, const RECT* /*pRect*/,
-                                            D3DCOLOR /*color*/) {
-    return D3DERR_INVALIDCALL;
+// A RECT argument as a rectangle of `surface`: NULL is the whole surface;
+// otherwise it must be non-empty, not inverted (D3D9 copies never mirror)
+// and inside the surface.
+bool ResolveRect(const RECT* rect, const Surface& surface, BlitRect* out) {
+    if (!rect) {
+        *out = {0, 0, surface.Width(), surface.Height()};
+        return true;
+    }
+    if (rect->left < 0 || rect->top < 0 || rect->left >= rect->right || rect->top >= rect->bottom ||
+        (unsigned long)rect->right > surface.Width() || (unsigned long)rect->bottom > surface.Height()) {
+        return false;
+    }
+    *out = {unsigned(rect->left), unsigned(rect->top), unsigned(rect->right), unsigned(rect->bottom)};
+    return true;
+}
+
+bool Overlap(const BlitRect& a, const BlitRect& b) {
+    return a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+}
+
+bool FullSurface(const BlitRect& rect, const Surface& surface) {
+    return rect.left == 0 && rect.top == 0 && rect.right == surface.Width() && rect.bottom == surface.Height();
+}
+
+bool PlainBlocks(const FormatInfo& info) { return info.blockWidth == 1 && info.blockHeight == 1; }
+
+BlitSurface MemoryOf(const Surface& surface) {
+    return {surface.Data(), surface.Pitch(), surface.Width(), surface.Height(), &surface.Info()};
+}
+
+}  // namespace
+
+// UpdateSurface: "The source surface must have been created with
+// D3DPOOL_SYSTEMMEM. The destination surface must have been created with
+// D3DPOOL_DEFAULT. Neither surface can be locked ... Neither surface can be
+// created with multisampling. The surface format cannot be a depth stencil
+// format. The source and dest rects must fit within the surface. No
+// stretching or shrinking is allowed (the rects must be the same size). The
+// source format must match the dest format." pSourceSurface "must point to
+// a different surface than pDestinationSurface". Every destination kind
+// (texture level, render target, offscreen plain) takes a system-memory
+// source, as the table there shows.
+//
+// NULL pSourceRect is the whole source and NULL pDestPoint is (0, 0); the
+// copied rectangle must then fit in the destination, which may be larger
+// (Wine agrees; the reference only says "the entire surface is copied").
+// Block formats (DXT, YUY2/UYVY) copy whole blocks: both rectangles must
+// start on a block boundary and end on one or at their surface's edge.
+HRESULT STDMETHODCALLTYPE Device::UpdateSurface(IDirect3DSurface9* sourceSurface, const RECT* sourceRect,
+                                                IDirect3DSurface9* destinationSurface, const POINT* destPoint) {
+    const auto guard = Guard();
+    Surface* source = OwnSurface(this, sourceSurface);
+    Surface* dest = OwnSurface(this, destinationSurface);
+    if (!source || !dest || source == dest) return D3DERR_INVALIDCALL;
+    const D3DSURFACE_DESC& from = source->Desc();
+    const D3DSURFACE_DESC& to = dest->Desc();
+    if (from.Pool != D3DPOOL_SYSTEMMEM || to.Pool != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
+    if (source->IsLocked() || dest->IsLocked()) return D3DERR_INVALIDCALL;
+    if (from.MultiSampleType != D3DMULTISAMPLE_NONE || to.MultiSampleType != D3DMULTISAMPLE_NONE) {
+        return D3DERR_INVALIDCALL;
+    }
+    if (from.Format != to.Format || source->Info().kind == FormatKind::Depth || dest->IsDepthStencil()) {
+        return D3DERR_INVALIDCALL;
+    }
+    BlitRect src;
+    if (!ResolveRect(sourceRect, *source, &src)) return D3DERR_INVALIDCALL;
+    const POINT at = destPoint ? *destPoint : POINT{0, 0};
+    if (at.x < 0 || at.y < 0) return D3DERR_INVALIDCALL;
+    const unsigned long long right = (unsigned long long)at.x + src.Width();
+    const unsigned long long bottom = (unsigned long long)at.y + src.Height();
+    if (right > to.Width || bottom > to.Height) return D3DERR_INVALIDCALL;
+    const BlitRect dst = {unsigned(at.x), unsigned(at.y), unsigned(right), unsigned(bottom)};
+    const FormatInfo& info = source->Info();
+    if (!BlockAligned(info, src, from.Width, from.Height) || !BlockAligned(info, dst, to.Width, to.Height)) {
+        return D3DERR_INVALIDCALL;
+    }
+    // A rectangle ending at the source's edge inside a block must land at
+    // the destination's edge too, or the copy would write the block's
+    // remaining (undefined) texels into the destination.
+    if ((src.Width() % info.blockWidth != 0 && dst.right != to.Width) ||
+        (src.Height() % info.blockHeight != 0 && dst.bottom != to.Height)) {
+        return D3DERR_INVALIDCALL;
+    }
+    CopyPixels(MemoryOf(*source), src, MemoryOf(*dest), dst.left, dst.top);
+    return D3D_OK;
+}
+
+// StretchRect, from its reference page:
+//   "The source and destination surfaces must be created in the default
+//   memory pool." "If filtering is specified, you must set the appropriate
+//   filter caps (see StretchRectFilterCaps in D3DCAPS9)." Filter: "Allowable
+//   values are D3DTEXF_NONE, D3DTEXF_POINT, or D3DTEXF_LINEAR."
+//   "Stretching is not supported between source and destination rectangles
+//   on the same surface." (soft9 also refuses overlapping rectangles there:
+//   the copy's result would depend on its order.)
+//   "Stretching is not supported if the destination surface is an
+//   off-screen plain surface but the source is not." With the Direct3D 9
+//   driver tables (D3DDEVCAPS2_CAN_STRETCHRECT_FROM_TEXTURES): a
+//   destination is a render target or a render-target texture level, from
+//   any source kind, stretched or not; an off-screen plain destination
+//   takes only an off-screen plain source without stretching; a texture
+//   level that is not a render target is never a destination.
+//   "You may not stretch between source and destination rectangles if
+//   either surface is in a compressed format." Format conversion only
+//   where CheckDeviceFormatConversion says so (YUV sources included).
+//   Depth stencil surfaces: "must be plain depth stencil surfaces (not
+//   textures)", "Neither surface can be discardable", "The entire surface
+//   must be copied", "Format conversion is not supported", "must have the
+//   same dimensions", "cannot be called inside of a BeginScene/EndScene
+//   pair". A depth surface and a color surface never mix.
+// Rectangles must be non-empty, inside their surfaces and not inverted
+// (mirroring through swapped edges is refused, as on Windows). Locked
+// surfaces are refused.
+HRESULT STDMETHODCALLTYPE Device::StretchRect(IDirect3DSurface9* sourceSurface, const RECT* sourceRect,
+                                              IDirect3DSurface9* destSurface, const RECT* destRect,
+                                              D3DTEXTUREFILTERTYPE filter) {
+    const auto guard = Guard();
+    Surface* source = OwnSurface(this, sourceSurface);
+    Surface* dest = OwnSurface(this, destSurface);
+    if (!source || !dest) return D3DERR_INVALIDCALL;
+    const DWORD filterCaps = creation_.caps.StretchRectFilterCaps;
+    switch (filter) {
+    case D3DTEXF_NONE: break;
+    case D3DTEXF_POINT:
+        if ((filterCaps & (D3DPTFILTERCAPS_MINFPOINT | D3DPTFILTERCAPS_MAGFPOINT)) !=
+            (D3DPTFILTERCAPS_MINFPOINT | D3DPTFILTERCAPS_MAGFPOINT)) {
+            return D3DERR_INVALIDCALL;
+        }
+        break;
+    case D3DTEXF_LINEAR:
+        if ((filterCaps & (D3DPTFILTERCAPS_MINFLINEAR | D3DPTFILTERCAPS_MAGFLINEAR)) !=
+            (D3DPTFILTERCAPS_MINFLINEAR | D3DPTFILTERCAPS_MAGFLINEAR)) {
+            return D3DERR_INVALIDCALL;
+        }
+        break;
+    default: return D3DERR_INVALIDCALL;
+    }
+    const D3DSURFACE_DESC& from = source->Desc();
+    const D3DSURFACE_DESC& to = dest->Desc();
+    if (from.Pool != D3DPOOL_DEFAULT || to.Pool != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
+    if (source->IsLocked() || dest->IsLocked()) return D3DERR_INVALIDCALL;
+    BlitRect src, dst;
+    if (!ResolveRect(sourceRect, *source, &src) || !ResolveRect(destRect, *dest, &dst)) return D3DERR_INVALIDCALL;
+
+    const SurfaceKind fromKind = KindOf(*source);
+    const SurfaceKind toKind = KindOf(*dest);
+    const bool fromDepth = fromKind == SurfaceKind::DepthStencil || fromKind == SurfaceKind::DepthStencilTexture;
+    const bool toDepth = toKind == SurfaceKind::DepthStencil || toKind == SurfaceKind::DepthStencilTexture;
+    if (fromDepth || toDepth) {
+        if (fromKind != SurfaceKind::DepthStencil || toKind != SurfaceKind::DepthStencil || source == dest ||
+            source->IsDiscardable() || dest->IsDiscardable() || from.Format != to.Format ||
+            from.Width != to.Width || from.Height != to.Height || !FullSurface(src, *source) ||
+            !FullSurface(dst, *dest) || InScene()) {
+            return D3DERR_INVALIDCALL;
+        }
+        CopyPixels(MemoryOf(*source), src, MemoryOf(*dest), 0, 0);
+        return D3D_OK;
+    }
+
+    const bool stretch = src.Width() != dst.Width() || src.Height() != dst.Height();
+    switch (toKind) {
+    case SurfaceKind::RenderTarget:
+    case SurfaceKind::RenderTargetTexture: break;
+    case SurfaceKind::OffscreenPlain:
+        if (fromKind != SurfaceKind::OffscreenPlain || stretch) return D3DERR_INVALIDCALL;
+        break;
+    default: return D3DERR_INVALIDCALL;
+    }
+    if ((fromKind == SurfaceKind::Texture || fromKind == SurfaceKind::RenderTargetTexture) &&
+        !(creation_.caps.DevCaps2 & D3DDEVCAPS2_CAN_STRETCHRECT_FROM_TEXTURES)) {
+        return D3DERR_INVALIDCALL;
+    }
+    if (source == dest && (stretch || Overlap(src, dst))) return D3DERR_INVALIDCALL;
+    if (to.MultiSampleType != D3DMULTISAMPLE_NONE && from.MultiSampleType == D3DMULTISAMPLE_NONE) {
+        // Multisampled destinations take only multisampled copies of the
+        // same kind (soft9 creates none yet; refused until issue 5).
+        return D3DERR_INVALIDCALL;
+    }
+
+    const FormatInfo& fromInfo = source->Info();
+    const FormatInfo& toInfo = dest->Info();
+    if (!PlainBlocks(fromInfo) || !PlainBlocks(toInfo)) {
+        // Compressed and 4:2:2 formats: whole-block copies of one format.
+        if (stretch || from.Format != to.Format || !BlockAligned(fromInfo, src, from.Width, from.Height) ||
+            !BlockAligned(toInfo, dst, to.Width, to.Height)) {
+            return D3DERR_INVALIDCALL;
+        }
+        CopyPixels(MemoryOf(*source), src, MemoryOf(*dest), dst.left, dst.top);
+        return D3D_OK;
+    }
+    if (from.Format != to.Format) {
+        if (FAILED(creation_.d3d->CheckDeviceFormatConversion(creation_.adapter, creation_.deviceType, from.Format,
+                                                              to.Format)) ||
+            !CanStretchPixels(from.Format, to.Format)) {
+            return D3DERR_INVALIDCALL;
+        }
+    }
+    if (!stretch && from.Format == to.Format) {
+        CopyPixels(MemoryOf(*source), src, MemoryOf(*dest), dst.left, dst.top);
+    } else {
+        StretchPixels(MemoryOf(*source), src, MemoryOf(*dest), dst,
+                      filter == D3DTEXF_LINEAR ? BlitFilter::Linear : BlitFilter::Point);
+    }
+    return D3D_OK;
+}
+
+// ColorFill: "This method can only be applied to a render target, a
+// render-target texture surface, or an off-screen plain surface with a
+// pool type of D3DPOOL_DEFAULT." pRect NULL fills the whole surface; a
+// rectangle must be non-empty and inside the surface (Windows refuses
+// others rather than clipping them). The color is converted to the
+// surface's format by the D3DCOLOR codec (EncodeD3DColor); formats it
+// cannot encode (luminance, bump, palettized, DXT; YUY2/UYVY, which
+// soft9 cannot create in D3DPOOL_DEFAULT) are refused. Locked surfaces are
+// refused. Inside BeginScene/EndScene is allowed (as for Clear).
+HRESULT STDMETHODCALLTYPE Device::ColorFill(IDirect3DSurface9* surfacePointer, const RECT* rect, D3DCOLOR color) {
+    const auto guard = Guard();
+    Surface* surface = OwnSurface(this, surfacePointer);
+    if (!surface || surface->Desc().Pool != D3DPOOL_DEFAULT || surface->IsLocked()) return D3DERR_INVALIDCALL;
+    const SurfaceKind kind = KindOf(*surface);
+    if (kind != SurfaceKind::OffscreenPlain && kind != SurfaceKind::RenderTarget &&
+        kind != SurfaceKind::RenderTargetTexture) {
+        return D3DERR_INVALIDCALL;
+    }
+    BlitRect area;
+    if (!ResolveRect(rect, *surface, &area)) return D3DERR_INVALIDCALL;
+    const FormatInfo& info = surface->Info();
+    uint8_t pixel[16] = {};
+    if (!PlainBlocks(info) || info.bytesPerBlock > sizeof pixel || !EncodeD3DColor(info.format, color, pixel)) {
+        return D3DERR_INVALIDCALL;
+    }
+    const ClearTarget target = {surface->Data(), surface->Pitch(), surface->Width(), surface->Height(),
+                                info.bytesPerBlock};
+    const ClearRect fill = {area.left, area.top, area.right, area.bottom};
+    FillRects(target, &fill, 1, pixel);
+    return D3D_OK;
 }
 
 }  // namespace soft9

@@ -22,6 +22,7 @@ Device::Device(const DeviceCreation& creation)
 // its back buffers. Nothing the application still holds can be among them:
 // each such object holds a device reference, so the device is not at 0.
 Device::~Device() {
+    UnbindTextures();
     for (HoldPtr<Surface>& target : renderTargets_) target.Reset();
     depthStencil_.Reset();
     autoDepthStencil_.Reset();
@@ -83,6 +84,7 @@ void Device::ResetStateToDefaults() {
     size_t count = 0;
     const RenderStateDefault* defaults = RenderStateDefaults(&count);
     for (DWORD& value : renderStates_) value = 0;
+    UnbindTextures();  // issue 3: Reset leaves no texture bound
     for (size_t i = 0; i < count; ++i) renderStates_[defaults[i].state] = defaults[i].value;
     // "D3DZB_TRUE if a depth stencil was created along with the swap chain
     // by setting EnableAutoDepthStencil ... D3DZB_FALSE otherwise."

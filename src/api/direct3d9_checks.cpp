@@ -100,10 +100,20 @@ HRESULT FormatAnswer(DWORD usage, D3DRESOURCETYPE type, uint32_t support) {
     default: return D3DERR_NOTAVAILABLE;
     }
     if (!texture) return D3DERR_NOTAVAILABLE;
-    if ((usage & D3DUSAGE_DYNAMIC) && !(support & kSupportDynamic)) return D3DERR_NOTAVAILABLE;
+    if (usage & D3DUSAGE_DYNAMIC) {
+        if (!(support & kSupportDynamic)) return D3DERR_NOTAVAILABLE;
+        // CreateTexture refuses dynamic render targets and depth stencils
+        // (they live in DEFAULT-pool memory the CPU may not lock).
+        if (renderTarget || depthStencil) return D3DERR_NOTAVAILABLE;
+    }
     // Automatic mipmap generation is a hint: without it the texture still
-    // works, which D3D9 reports with the success code D3DOK_NOAUTOGEN.
-    if ((usage & D3DUSAGE_AUTOGENMIPMAP) && !(support & kSupportAutoGenMipmap)) return D3DOK_NOAUTOGEN;
+    // works, which D3D9 reports with the success code D3DOK_NOAUTOGEN. Volume
+    // textures have no automatic mipmaps in D3D9 (CreateVolumeTexture lists
+    // no such usage), so they always get D3DOK_NOAUTOGEN.
+    if (usage & D3DUSAGE_AUTOGENMIPMAP) {
+        const bool volume = type == D3DRTYPE_VOLUME || type == D3DRTYPE_VOLUMETEXTURE;
+        if (volume || !(support & kSupportAutoGenMipmap)) return D3DOK_NOAUTOGEN;
+    }
     return D3D_OK;
 }
 

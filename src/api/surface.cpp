@@ -27,6 +27,8 @@ Surface::Surface(Device* device, IUnknown* container, const SurfaceSpec& spec, c
       info_(&info),
       memory_(std::move(memory)),
       lockable_(spec.lockable && spec.multiSampleType == D3DMULTISAMPLE_NONE),
+      discard_(spec.discard),
+      partialBlockLocks_(spec.partialBlockLocks),
       priority_(spec.pool) {
     desc_.Format = spec.format;
     desc_.Type = D3DRTYPE_SURFACE;
@@ -64,6 +66,12 @@ HRESULT Surface::Create(Device* device, IUnknown* container, const SurfaceSpec& 
     }
     *surface = object;
     return D3D_OK;
+}
+
+HRESULT Surface::CreateLevel(Device* device, SurfaceLevelOwner* owner, const SurfaceSpec& spec, Surface** surface) {
+    const HRESULT hr = Create(device, owner->CountingObject(), spec, false, surface);
+    if (SUCCEEDED(hr)) (*surface)->levelOwner_ = owner;
+    return hr;
 }
 
 Surface* Surface::FromInterface(IDirect3DSurface9* surface) {

@@ -21,6 +21,7 @@
 namespace soft9 {
 
 class Device;
+class Surface;
 
 // What a surface is; Surface::Create validates nothing (the device methods
 // did) except that memory can be allocated.
@@ -34,6 +35,25 @@ struct SurfaceSpec {
     DWORD multiSampleQuality = 0;
     bool lockable = true;  // whether LockRect may map it
     bool discard = false;  // depth stencil: contents may be discarded (D3D9 hint, no effect)
+    // Texture levels outside D3DPOOL_DEFAULT may be locked on sub-rectangles
+    // that cut DXT blocks (Windows allows it there; the seed states only the
+    // 4x4 rule for the default pool).
+    bool partialBlockLocks = false;
+};
+
+// The texture a level surface belongs to (issue 3): it carries the level's
+// reference count and hears of its locks (dirty regions, mipmap generation).
+class SurfaceLevelOwner {
+public:
+    // The texture's IUnknown: AddRef/Release of the level change its count.
+    virtual IUnknown* CountingObject() = 0;
+    // After a successful LockRect of `level` (rect NULL: whole level).
+    virtual void LevelLocked(Surface& level, const RECT* rect, DWORD flags) = 0;
+    // After UnlockRect of `level`.
+    virtual void LevelUnlocked(Surface& level) = 0;
+
+protected:
+    ~SurfaceLevelOwner() = default;
 };
 
 class Surface final : public IDirect3DSurface9, public DeviceChildLifetime {
@@ -49,10 +69,19 @@ public:
     // for NULL and foreign objects. No reference is added.
     static Surface* FromInterface(IDirect3DSurface9* surface);
 
+    // A texture level: held once by `owner` (which releases that hold when
+    // it goes), counted through owner->CountingObject(), whose container
+    // GetContainer answers for.
+    static HRESULT CreateLevel(Device* device, SurfaceLevelOwner* owner, const SurfaceSpec& spec, Surface** surface);
+
     // ---- IUnknown ----
     HRESULT STDMETHODCALLTYPE QueryInterface(REFIID riid, void** object) override;
-    ULONG STDMETHODCALLTYPE AddRef() override { return AddRefPublic(); }
-    ULONG STDMETHODCALLTYPE Release() override { return ReleasePublic(); }
+    ULONG STDMETHODCALLTYPE AddRef() override {
+        return levelOwner_ ? levelOwner_->CountingObject()->AddRef() : AddRefPublic();
+    }
+    ULONG STDMETHODCALLTYPE Release() override {
+        return levelOwner_ ? levelOwner_->CountingObject()->Release() : ReleasePublic();
+    }
 
     // ---- IDirect3DResource9 ----
     HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9** device) override;
@@ -82,6 +111,10 @@ public:
     bool IsRenderTarget() const { return (desc_.Usage & D3DUSAGE_RENDERTARGET) != 0; }
     bool IsDepthStencil() const { return (desc_.Usage & D3DUSAGE_DEPTHSTENCIL) != 0; }
     bool IsLocked() const { return locked_; }
+    // A depth stencil surface created with Discard (StretchRect refuses it).
+    bool IsDiscardable() const { return discard_; }
+    // The texture this surface is a level of, or nullptr.
+    SurfaceLevelOwner* LevelOwner() const { return levelOwner_; }
     // A standalone D3DPOOL_DEFAULT surface (what non-Ex Reset must not see).
     bool CountsAsDefaultPool() const { return countedAsDefaultPool_; }
     uint8_t* Data() const { return memory_->Data(); }
@@ -102,6 +135,9 @@ private:
     const FormatInfo* info_;
     std::unique_ptr<SurfaceMemory> memory_;
     const bool lockable_;
+    const bool discard_;
+    const bool partialBlockLocks_;
+    SurfaceLevelOwner* levelOwner_ = nullptr;  // not referenced: it owns this level
     bool locked_ = false;
     // Counted in the device's live D3DPOOL_DEFAULT resources (Reset's rule).
     bool countedAsDefaultPool_ = false;

@@ -11,9 +11,10 @@ constexpr DWORD kKnownLockFlags = D3DLOCK_READONLY | D3DLOCK_DISCARD | D3DLOCK_N
 // A lock rectangle must lie inside the surface and not be empty; for block
 // formats (DXT, 4:2:2 video) its edges must fall on block boundaries (or the
 // surface edge). Right and bottom are exclusive, as everywhere in D3D9.
-bool IsValidLockRect(const RECT& rect, const Surface& surface) {
+bool IsValidLockRect(const RECT& rect, const Surface& surface, bool partialBlocks) {
     if (rect.left < 0 || rect.top < 0 || rect.left >= rect.right || rect.top >= rect.bottom) return false;
     if (UINT(rect.right) > surface.Width() || UINT(rect.bottom) > surface.Height()) return false;
+    if (partialBlocks) return true;
     const FormatInfo& info = surface.Info();
     const auto aligned = [](LONG value, unsigned block, UINT edge) {
         return UINT(value) % block == 0 || UINT(value) == edge;
@@ -40,7 +41,7 @@ HRESULT STDMETHODCALLTYPE Surface::LockRect(D3DLOCKED_RECT* lockedRect, const RE
     if (!lockable_ || locked_ || (flags & ~kKnownLockFlags)) return D3DERR_INVALIDCALL;
     RECT area = {0, 0, LONG(desc_.Width), LONG(desc_.Height)};
     if (rect) {
-        if (!IsValidLockRect(*rect, *this)) return D3DERR_INVALIDCALL;
+        if (!IsValidLockRect(*rect, *this, partialBlockLocks_)) return D3DERR_INVALIDCALL;
         area = *rect;
     }
     const FormatInfo& info = *info_;
@@ -49,6 +50,7 @@ HRESULT STDMETHODCALLTYPE Surface::LockRect(D3DLOCKED_RECT* lockedRect, const RE
     lockedRect->Pitch = INT(memory_->Pitch());
     lockedRect->pBits = memory_->Data() + offset;
     locked_ = true;
+    if (levelOwner_) levelOwner_->LevelLocked(*this, rect, flags);
     return D3D_OK;
 }
 
@@ -56,6 +58,7 @@ HRESULT STDMETHODCALLTYPE Surface::UnlockRect() {
     const auto guard = device_->Guard();
     if (!locked_) return D3DERR_INVALIDCALL;
     locked_ = false;
+    if (levelOwner_) levelOwner_->LevelUnlocked(*this);
     return D3D_OK;
 }
 

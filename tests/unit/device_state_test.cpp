@@ -174,13 +174,7 @@ TEST_F(DeviceStateTest, NPatchModeReadsBack) {
 }
 
 TEST_F(DeviceStateTest, LaterIssuesMethodsFailCleanly) {
-    IDirect3DTexture9* texture = reinterpret_cast<IDirect3DTexture9*>(0x1);
-    EXPECT_EQ(device->CreateTexture(8, 8, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &texture, nullptr),
-              D3DERR_INVALIDCALL);
-    EXPECT_EQ(texture, nullptr);
-    IDirect3DVertexBuffer9* buffer = reinterpret_cast<IDirect3DVertexBuffer9*>(0x1);
-    EXPECT_EQ(device->CreateVertexBuffer(64, 0, 0, D3DPOOL_MANAGED, &buffer, nullptr), D3DERR_INVALIDCALL);
-    EXPECT_EQ(buffer, nullptr);
+    // Textures and buffers work since issue 3 (texture_*_test.cpp, *_buffer_*_test.cpp).
     EXPECT_EQ(device->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1), D3DERR_INVALIDCALL);
     IDirect3DQuery9* query = reinterpret_cast<IDirect3DQuery9*>(0x1);
     EXPECT_EQ(device->CreateQuery(D3DQUERYTYPE_EVENT, nullptr), D3DERR_NOTAVAILABLE);

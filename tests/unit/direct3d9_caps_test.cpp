@@ -1,5 +1,5 @@
 // IDirect3D9::GetDeviceCaps: one caps set for HAL and REF that claims what
-// soft9 implements after issue 2 (later issues raise it; update these
+// soft9 implements after issue 3 (later issues raise it; update these
 // expectations with them).
 #include "direct3d9_test_support.h"
 
@@ -35,12 +35,9 @@ TEST(Direct3D9Caps, HalCaps) {
     EXPECT_EQ(caps.MasterAdapterOrdinal, 0u);
     EXPECT_EQ(caps.AdapterOrdinalInGroup, 0u);
     EXPECT_EQ(caps.NumberOfAdaptersInGroup, 1u);
-    // Nothing is drawn or textured yet: those caps stay zero.
+    // Nothing is drawn yet: those caps stay zero.
     EXPECT_EQ(caps.Caps, 0u);
-    EXPECT_EQ(caps.Caps2, 0u);
     EXPECT_EQ(caps.RasterCaps, 0u);
-    EXPECT_EQ(caps.TextureCaps, 0u);
-    EXPECT_EQ(caps.MaxTextureWidth, 0u);
     EXPECT_EQ(caps.VertexProcessingCaps, 0u);
     EXPECT_EQ(caps.MaxActiveLights, 0u);
     EXPECT_EQ(caps.MaxPrimitiveCount, 0u);
@@ -48,6 +45,30 @@ TEST(Direct3D9Caps, HalCaps) {
     EXPECT_EQ(caps.MaxVertexShaderConst, 0u);
     EXPECT_EQ(caps.VS20Caps.NumTemps, 0);
     EXPECT_EQ(caps.PS20Caps.NumTemps, 0);
+}
+
+// Issue 3: the resource caps. No pow2 / square-only limits, since soft9 has
+// none.
+TEST(Direct3D9Caps, ResourceCaps) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    const D3DCAPS9 caps = Caps(d3d.get(), D3DDEVTYPE_HAL);
+    EXPECT_EQ(caps.TextureCaps,
+              DWORD(D3DPTEXTURECAPS_MIPMAP | D3DPTEXTURECAPS_CUBEMAP | D3DPTEXTURECAPS_VOLUMEMAP |
+                    D3DPTEXTURECAPS_MIPCUBEMAP | D3DPTEXTURECAPS_MIPVOLUMEMAP | D3DPTEXTURECAPS_ALPHA |
+                    D3DPTEXTURECAPS_ALPHAPALETTE));
+    for (DWORD limit : {DWORD(D3DPTEXTURECAPS_POW2), DWORD(D3DPTEXTURECAPS_NONPOW2CONDITIONAL),
+                        DWORD(D3DPTEXTURECAPS_SQUAREONLY), DWORD(D3DPTEXTURECAPS_CUBEMAP_POW2),
+                        DWORD(D3DPTEXTURECAPS_VOLUMEMAP_POW2)}) {
+        EXPECT_EQ(caps.TextureCaps & limit, 0u) << limit;
+    }
+    EXPECT_EQ(caps.MaxTextureWidth, 8192u);
+    EXPECT_EQ(caps.MaxTextureHeight, 8192u);
+    EXPECT_EQ(caps.MaxVolumeExtent, 2048u);
+    EXPECT_EQ(caps.MaxTextureAspectRatio, 8192u);
+    EXPECT_EQ(caps.Caps2, DWORD(D3DCAPS2_DYNAMICTEXTURES | D3DCAPS2_CANAUTOGENMIPMAP));
+    // Filtering and addressing are issue 5's.
+    EXPECT_EQ(caps.TextureFilterCaps, 0u);
+    EXPECT_EQ(caps.TextureAddressCaps, 0u);
 }
 
 TEST(Direct3D9Caps, RefHasTheSameCaps) {

@@ -20,9 +20,12 @@ const D3DFORMAT kOtherFormats[] = {D3DFMT_A4R4G4B4, D3DFMT_X4R4G4B4, D3DFMT_A8B8
                                    D3DFMT_P8,       D3DFMT_L8,       D3DFMT_D24S8,    D3DFMT_DXT1,
                                    D3DFMT_A16B16G16R16F, D3DFORMAT(4242)};
 
-const D3DFORMAT kRenderTargets[] = {D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8,    D3DFMT_R5G6B5,      D3DFMT_A1R5G5B5,
-                                    D3DFMT_X1R5G5B5, D3DFMT_A4R4G4B4,    D3DFMT_X4R4G4B4,    D3DFMT_A8B8G8R8,
-                                    D3DFMT_X8B8G8R8, D3DFMT_A2R10G10B10, D3DFMT_A2B10G10R10};
+// Issue 3 adds the 16-bit-per-channel and float render targets.
+const D3DFORMAT kRenderTargets[] = {D3DFMT_A8R8G8B8,      D3DFMT_X8R8G8B8,    D3DFMT_R5G6B5,      D3DFMT_A1R5G5B5,
+                                    D3DFMT_X1R5G5B5,      D3DFMT_A4R4G4B4,    D3DFMT_X4R4G4B4,    D3DFMT_A8B8G8R8,
+                                    D3DFMT_X8B8G8R8,      D3DFMT_A2R10G10B10, D3DFMT_A2B10G10R10, D3DFMT_G16R16,
+                                    D3DFMT_A16B16G16R16,  D3DFMT_R16F,        D3DFMT_G16R16F,     D3DFMT_A16B16G16R16F,
+                                    D3DFMT_R32F,          D3DFMT_G32R32F,     D3DFMT_A32B32G32R32F};
 const D3DFORMAT kDepthStencils[] = {D3DFMT_D16,     D3DFMT_D16_LOCKABLE, D3DFMT_D15S1,
                                     D3DFMT_D24S8,   D3DFMT_D24X8,        D3DFMT_D24X4S4,
                                     D3DFMT_D24FS8,  D3DFMT_D32,          D3DFMT_D32F_LOCKABLE};
@@ -101,7 +104,7 @@ TEST(Direct3D9CheckDeviceFormat, RenderTargets) {
     // 8-bit render targets are refused (the seed), as are 24-bit, depth and
     // formats soft9 does not render to yet.
     for (D3DFORMAT f : {D3DFMT_P8, D3DFMT_A8, D3DFMT_L8, D3DFMT_R3G3B2, D3DFMT_R8G8B8, D3DFMT_D24S8, D3DFMT_DXT1,
-                        D3DFMT_A16B16G16R16F, D3DFMT_UNKNOWN}) {
+                        D3DFMT_V8U8, D3DFMT_YUY2, D3DFMT_UNKNOWN}) {
         EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET,
                                          D3DRTYPE_SURFACE, f),
                   D3DERR_NOTAVAILABLE) << f;
@@ -147,30 +150,142 @@ TEST(Direct3D9CheckDeviceFormat, PlainSurfaces) {
         EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_REF, D3DFMT_X8R8G8B8, D3DUSAGE_DYNAMIC, D3DRTYPE_SURFACE, f),
                   D3DERR_NOTAVAILABLE);
     }
-    for (D3DFORMAT f : {D3DFMT_P8, D3DFMT_DXT1, D3DFMT_YUY2, D3DFMT_UNKNOWN, D3DFORMAT(4242)}) {
+    // Issue 3: every format with a texel codec is a plain surface too (DXT,
+    // palettized and video surfaces are what D3DX and video players lock).
+    for (D3DFORMAT f : {D3DFMT_P8, D3DFMT_DXT1, D3DFMT_DXT5, D3DFMT_YUY2, D3DFMT_UYVY, D3DFMT_L8, D3DFMT_V8U8}) {
+        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_SURFACE, f), D3D_OK) << f;
+    }
+    for (D3DFORMAT f : {D3DFMT_UNKNOWN, D3DFORMAT(4242), D3DFMT_INDEX16, D3DFMT_VERTEXDATA, D3DFMT_MULTI2_ARGB8}) {
         EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_SURFACE, f),
                   D3DERR_NOTAVAILABLE) << f;
     }
 }
 
-TEST(Direct3D9CheckDeviceFormat, TexturesAndBuffersAreNotYetClaimed) {
-    // Issue 3 implements textures and buffers and claims them in the table.
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
-    for (D3DRESOURCETYPE type : {D3DRTYPE_TEXTURE, D3DRTYPE_CUBETEXTURE, D3DRTYPE_VOLUMETEXTURE, D3DRTYPE_VOLUME}) {
-        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, type, D3DFMT_A8R8G8B8),
-                  D3DERR_NOTAVAILABLE) << type;
-        EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET, type,
-                                         D3DFMT_A8R8G8B8),
-                  D3DERR_NOTAVAILABLE) << type;
+// ---- CheckDeviceFormat for textures and buffers (issue 3) ----
+
+// Formats soft9 decodes and encodes per texel: every texture type, dynamic,
+// automatic mipmaps.
+const D3DFORMAT kCodecFormats[] = {
+    D3DFMT_R8G8B8,   D3DFMT_A8R8G8B8,     D3DFMT_X8R8G8B8,     D3DFMT_R5G6B5,        D3DFMT_X1R5G5B5,
+    D3DFMT_A1R5G5B5, D3DFMT_A4R4G4B4,     D3DFMT_R3G3B2,       D3DFMT_A8,            D3DFMT_A8R3G3B2,
+    D3DFMT_X4R4G4B4, D3DFMT_A2B10G10R10,  D3DFMT_A8B8G8R8,     D3DFMT_X8B8G8R8,      D3DFMT_G16R16,
+    D3DFMT_A2R10G10B10, D3DFMT_A16B16G16R16, D3DFMT_L8,        D3DFMT_A8L8,          D3DFMT_A4L4,
+    D3DFMT_L16,      D3DFMT_V8U8,         D3DFMT_L6V5U5,       D3DFMT_X8L8V8U8,      D3DFMT_Q8W8V8U8,
+    D3DFMT_V16U16,   D3DFMT_A2W10V10U10,  D3DFMT_Q16W16V16U16, D3DFMT_R16F,          D3DFMT_G16R16F,
+    D3DFMT_A16B16G16R16F, D3DFMT_R32F,    D3DFMT_G32R32F,      D3DFMT_A32B32G32R32F};
+// Textures without automatic mipmaps (DXT: lossy re-encoding; palettized:
+// no encoder): D3DOK_NOAUTOGEN.
+const D3DFORMAT kNoAutoGenFormats[] = {D3DFMT_P8,   D3DFMT_A8P8, D3DFMT_DXT1, D3DFMT_DXT2,
+                                       D3DFMT_DXT3, D3DFMT_DXT4, D3DFMT_DXT5};
+const D3DFORMAT kFloatFormats[] = {D3DFMT_R16F, D3DFMT_G16R16F, D3DFMT_A16B16G16R16F,
+                                   D3DFMT_R32F, D3DFMT_G32R32F, D3DFMT_A32B32G32R32F};
+const D3DFORMAT kSrgbRead[] = {D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8, D3DFMT_A8B8G8R8, D3DFMT_X8B8G8R8, D3DFMT_R8G8B8,
+                               D3DFMT_DXT1,     D3DFMT_DXT2,     D3DFMT_DXT3,     D3DFMT_DXT4,     D3DFMT_DXT5};
+const D3DFORMAT kSrgbWrite[] = {D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8, D3DFMT_A8B8G8R8, D3DFMT_X8B8G8R8};
+const D3DRESOURCETYPE kTextureTypes[] = {D3DRTYPE_TEXTURE, D3DRTYPE_CUBETEXTURE, D3DRTYPE_VOLUMETEXTURE,
+                                         D3DRTYPE_VOLUME};
+
+template <typename List>
+bool In(const List& list, D3DFORMAT f) {
+    for (D3DFORMAT g : list) {
+        if (g == f) return true;
     }
-    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_VERTEXBUFFER, D3DFMT_VERTEXDATA),
-              D3DERR_NOTAVAILABLE);
-    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_INDEXBUFFER, D3DFMT_INDEX16),
-              D3DERR_NOTAVAILABLE);
-    // The query usages (filtering, blending, sRGB...) come with issue 5.
-    EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8,
-                                     D3DUSAGE_RENDERTARGET | D3DUSAGE_QUERY_POSTPIXELSHADER_BLENDING, D3DRTYPE_SURFACE,
-                                     D3DFMT_A8R8G8B8),
+    return false;
+}
+
+HRESULT Check(IDirect3D9* d3d, DWORD usage, D3DRESOURCETYPE type, D3DFORMAT f) {
+    return d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, usage, type, f);
+}
+
+bool IsVolume(D3DRESOURCETYPE type) { return type == D3DRTYPE_VOLUMETEXTURE || type == D3DRTYPE_VOLUME; }
+
+TEST(Direct3D9CheckDeviceFormat, TextureMatrix) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    std::vector<D3DFORMAT> textures(std::begin(kCodecFormats), std::end(kCodecFormats));
+    textures.insert(textures.end(), std::begin(kNoAutoGenFormats), std::end(kNoAutoGenFormats));
+    for (D3DRESOURCETYPE type : kTextureTypes) {
+        for (D3DFORMAT f : textures) {
+            SCOPED_TRACE(testing::Message() << "type " << type << " format " << f);
+            EXPECT_EQ(Check(d3d.get(), 0, type, f), D3D_OK);
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_DYNAMIC, type, f), D3D_OK);
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_QUERY_FILTER, type, f), D3D_OK);
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_QUERY_WRAPANDMIP, type, f), D3D_OK);
+            // Volume textures have no automatic mipmaps in D3D9.
+            const bool autogen = In(kCodecFormats, f) && !IsVolume(type);
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_AUTOGENMIPMAP, type, f), autogen ? D3D_OK : D3DOK_NOAUTOGEN);
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_QUERY_VERTEXTEXTURE, type, f),
+                      In(kFloatFormats, f) ? D3D_OK : D3DERR_NOTAVAILABLE);
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_QUERY_SRGBREAD, type, f),
+                      In(kSrgbRead, f) ? D3D_OK : D3DERR_NOTAVAILABLE);
+            // Legacy bump mapping is issue 5's (sampling).
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_QUERY_LEGACYBUMPMAP, type, f), D3DERR_NOTAVAILABLE);
+        }
+        // Video formats are surfaces only; depth textures are not claimed;
+        // buffer formats are no textures.
+        std::vector<D3DFORMAT> refused(std::begin(kDepthStencils), std::end(kDepthStencils));
+        for (D3DFORMAT f : {D3DFMT_UYVY, D3DFMT_YUY2, D3DFMT_INDEX16, D3DFMT_INDEX32, D3DFMT_VERTEXDATA,
+                            D3DFMT_UNKNOWN, D3DFORMAT(4242)}) {
+            refused.push_back(f);
+        }
+        for (D3DFORMAT f : refused) {
+            EXPECT_EQ(Check(d3d.get(), 0, type, f), D3DERR_NOTAVAILABLE) << type << " " << f;
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_DEPTHSTENCIL, type, f), D3DERR_NOTAVAILABLE) << type << " " << f;
+        }
+    }
+}
+
+TEST(Direct3D9CheckDeviceFormat, RenderTargetTextures) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (D3DRESOURCETYPE type : kTextureTypes) {
+        for (D3DFORMAT f : kRenderTargets) {
+            SCOPED_TRACE(testing::Message() << "type " << type << " format " << f);
+            // D3D9 has no volume render targets.
+            const HRESULT rt = IsVolume(type) ? D3DERR_NOTAVAILABLE : D3D_OK;
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_RENDERTARGET, type, f), rt);
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP, type, f), rt);
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_RENDERTARGET | D3DUSAGE_QUERY_POSTPIXELSHADER_BLENDING, type, f), rt);
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_RENDERTARGET | D3DUSAGE_QUERY_SRGBWRITE, type, f),
+                      In(kSrgbWrite, f) ? rt : D3DERR_NOTAVAILABLE);
+            // Dynamic render targets do not exist.
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_RENDERTARGET | D3DUSAGE_DYNAMIC, type, f), D3DERR_NOTAVAILABLE);
+        }
+        for (D3DFORMAT f : {D3DFMT_L8, D3DFMT_A8, D3DFMT_R8G8B8, D3DFMT_V8U8, D3DFMT_P8, D3DFMT_DXT1, D3DFMT_D24S8}) {
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_RENDERTARGET, type, f), D3DERR_NOTAVAILABLE) << type << " " << f;
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_QUERY_POSTPIXELSHADER_BLENDING, type, f), D3DERR_NOTAVAILABLE) << f;
+            EXPECT_EQ(Check(d3d.get(), D3DUSAGE_QUERY_SRGBWRITE, type, f), D3DERR_NOTAVAILABLE) << f;
+        }
+    }
+    // The same answers for render target surfaces.
+    for (D3DFORMAT f : kRenderTargets) {
+        EXPECT_EQ(Check(d3d.get(), D3DUSAGE_RENDERTARGET | D3DUSAGE_QUERY_POSTPIXELSHADER_BLENDING, D3DRTYPE_SURFACE,
+                        f),
+                  D3D_OK) << f;
+    }
+}
+
+TEST(Direct3D9CheckDeviceFormat, Buffers) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (DWORD usage : {DWORD(0), DWORD(D3DUSAGE_DYNAMIC | D3DUSAGE_WRITEONLY), DWORD(D3DUSAGE_SOFTWAREPROCESSING)}) {
+        EXPECT_EQ(Check(d3d.get(), usage, D3DRTYPE_VERTEXBUFFER, D3DFMT_VERTEXDATA), D3D_OK);
+        EXPECT_EQ(Check(d3d.get(), usage, D3DRTYPE_INDEXBUFFER, D3DFMT_INDEX16), D3D_OK);
+        EXPECT_EQ(Check(d3d.get(), usage, D3DRTYPE_INDEXBUFFER, D3DFMT_INDEX32), D3D_OK);
+    }
+    EXPECT_EQ(Check(d3d.get(), 0, D3DRTYPE_INDEXBUFFER, D3DFMT_VERTEXDATA), D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(Check(d3d.get(), 0, D3DRTYPE_VERTEXBUFFER, D3DFMT_INDEX16), D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(Check(d3d.get(), 0, D3DRTYPE_VERTEXBUFFER, D3DFMT_A8R8G8B8), D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(Check(d3d.get(), 0, D3DRTYPE_INDEXBUFFER, D3DFMT_L16), D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(Check(d3d.get(), D3DUSAGE_RENDERTARGET, D3DRTYPE_VERTEXBUFFER, D3DFMT_VERTEXDATA), D3DERR_NOTAVAILABLE);
+    EXPECT_EQ(Check(d3d.get(), 0, D3DRTYPE_SURFACE, D3DFMT_INDEX32), D3DERR_NOTAVAILABLE);
+}
+
+TEST(Direct3D9CheckDeviceFormat, SurfacesRefuseTextureUsages) {
+    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    for (D3DFORMAT f : {D3DFMT_A8R8G8B8, D3DFMT_DXT1, D3DFMT_L8}) {
+        EXPECT_EQ(Check(d3d.get(), D3DUSAGE_AUTOGENMIPMAP, D3DRTYPE_SURFACE, f), D3DERR_NOTAVAILABLE) << f;
+        EXPECT_EQ(Check(d3d.get(), D3DUSAGE_DYNAMIC, D3DRTYPE_SURFACE, f), D3DERR_NOTAVAILABLE) << f;
+    }
+    // Depth formats are depth-stencil surfaces only, never dynamic.
+    EXPECT_EQ(Check(d3d.get(), D3DUSAGE_DEPTHSTENCIL | D3DUSAGE_DYNAMIC, D3DRTYPE_TEXTURE, D3DFMT_D24S8),
               D3DERR_NOTAVAILABLE);
 }
 

@@ -189,9 +189,13 @@ TEST(ColorCodec, LuminanceDecodesReplicated) {
     const uint8_t a8 = 0x7f;  // A8 reads (0, 0, 0, a)
     ASSERT_TRUE(DecodeToD3DColor(D3DFMT_A8, &a8, &color));
     EXPECT_EQ(color, 0x7f000000u);
-    // Luminance encoding is issue 3's (which weights?), not guessed here.
+    // Issue 3: luminance encodes with the BT.709 weights (texel_codec.h), so
+    // a grey color gives its own level back.
     uint8_t out[2];
-    EXPECT_FALSE(EncodeD3DColor(D3DFMT_L8, 0xffffffff, out));
+    ASSERT_TRUE(EncodeD3DColor(D3DFMT_L8, 0xff404040, out));
+    EXPECT_EQ(out[0], 0x40);
+    ASSERT_TRUE(EncodeD3DColor(D3DFMT_A8L8, 0x80ffffff, out));
+    EXPECT_EQ(ReadLE(out, 2), 0x80ffu);
 }
 
 TEST(ColorCodec, FloatFormats) {

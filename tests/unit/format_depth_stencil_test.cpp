@@ -120,5 +120,53 @@ TEST(DepthStencilCodec, ColorFormatsAreRefused) {
     EXPECT_EQ(mask, 7u);
 }
 
+// Issue 3: reading depth back (lockable formats, and soft9's own use).
+TEST(DepthStencilCodec, DecodeFixedAndFloatDepths) {
+    float z = -1;
+    DWORD stencil = 99;
+    const uint8_t d16[2] = {0x00, 0x80};
+    ASSERT_TRUE(DecodeDepthStencil(D3DFMT_D16_LOCKABLE, d16, &z, &stencil));
+    EXPECT_EQ(z, float(32768.0 / 65535.0));
+    EXPECT_EQ(stencil, 0u);
+    const uint8_t d24s8[4] = {0xa5, 0xff, 0xff, 0xff};  // depth all ones, stencil 0xa5
+    ASSERT_TRUE(DecodeDepthStencil(D3DFMT_D24S8, d24s8, &z, &stencil));
+    EXPECT_EQ(z, 1.0f);
+    EXPECT_EQ(stencil, 0xa5u);
+    const uint8_t d15s1[2] = {0x03, 0x00};  // depth 1, stencil 1
+    ASSERT_TRUE(DecodeDepthStencil(D3DFMT_D15S1, d15s1, &z, &stencil));
+    EXPECT_EQ(z, float(1.0 / 32767.0));
+    EXPECT_EQ(stencil, 1u);
+    const float value = 0.375f;
+    ASSERT_TRUE(DecodeDepthStencil(D3DFMT_D32F_LOCKABLE, &value, &z, nullptr));
+    EXPECT_EQ(z, 0.375f);
+    const uint8_t d24fs8[4] = {0x07, 0x00, 0x00, 0xf0};  // 20e4 1.0 = 0xF00000, stencil 7
+    ASSERT_TRUE(DecodeDepthStencil(D3DFMT_D24FS8, d24fs8, &z, &stencil));
+    EXPECT_EQ(z, 1.0f);
+    EXPECT_EQ(stencil, 7u);
+    const uint8_t s8 = 0x3c;
+    ASSERT_TRUE(DecodeDepthStencil(D3DFMT_S8_LOCKABLE, &s8, nullptr, &stencil));
+    EXPECT_EQ(stencil, 0x3cu);
+    EXPECT_FALSE(DecodeDepthStencil(D3DFMT_A8R8G8B8, d24s8, &z, &stencil));
+    EXPECT_FALSE(DecodeDepthStencil(D3DFMT_D16, nullptr, &z, &stencil));
+}
+
+TEST(DepthStencilCodec, DecodeInvertsEncode) {
+    for (D3DFORMAT f : {D3DFMT_D16_LOCKABLE, D3DFMT_D16, D3DFMT_D15S1, D3DFMT_D24S8, D3DFMT_D24X8, D3DFMT_D24X4S4,
+                        D3DFMT_D32, D3DFMT_D32_LOCKABLE, D3DFMT_D32F_LOCKABLE, D3DFMT_D24FS8}) {
+        const FormatInfo* info = FindFormat(f);
+        SCOPED_TRACE(info->name);
+        const double step = f == D3DFMT_D24FS8 ? std::ldexp(1.0, -20) : 1.0 / (std::ldexp(1.0, int(info->depthBits)) - 1.0);
+        for (float z : {0.0f, 0.1f, 0.5f, 0.7f, 1.0f}) {
+            uint8_t bytes[8] = {};
+            ASSERT_TRUE(EncodeDepthStencil(f, z, 0xffu, bytes));
+            float back = -1;
+            DWORD stencil = 0;
+            ASSERT_TRUE(DecodeDepthStencil(f, bytes, &back, &stencil));
+            EXPECT_NEAR(back, z, step * 0.5 + 1e-7) << z;
+            EXPECT_EQ(stencil, info->stencilBits ? (1u << info->stencilBits) - 1 : 0u);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace soft9

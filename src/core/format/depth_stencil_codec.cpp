@@ -103,6 +103,37 @@ bool EncodeDepthStencil(D3DFORMAT format, float z, DWORD stencil, void* dst) {
     return true;
 }
 
+bool DecodeDepthStencil(D3DFORMAT format, const void* src, float* z, DWORD* stencil) {
+    const DepthLayout* layout = FindDepthLayout(format);
+    const FormatInfo* info = FindFormat(format);
+    if (!layout || !info || !src) return false;
+    const auto* in = static_cast<const uint8_t*>(src);
+    uint64_t pixel = 0;
+    for (unsigned i = 0; i < info->bytesPerBlock; ++i) pixel |= uint64_t(in[i]) << (8 * i);
+    const uint64_t depth = (pixel >> layout->depthShift) & Ones(layout->depthBits);
+    float value = 0.0f;
+    switch (layout->depthKind) {
+    case DK::None: break;
+    case DK::Fixed: value = float(double(depth) / double(Ones(layout->depthBits))); break;
+    case DK::Float32: {
+        const uint32_t bits = uint32_t(depth);
+        std::memcpy(&value, &bits, sizeof value);
+        break;
+    }
+    case DK::Float24: {
+        // 4-bit exponent (bias 15), 20-bit mantissa; exponent 0 is subnormal.
+        const int exponent = int(depth >> 20);
+        const double mantissa = double(depth & 0xfffffu);
+        value = exponent == 0 ? float(std::ldexp(mantissa, -14 - 20))
+                              : float(std::ldexp(1.0 + mantissa / 1048576.0, exponent - 15));
+        break;
+    }
+    }
+    if (z) *z = value;
+    if (stencil) *stencil = DWORD((pixel >> layout->stencilShift) & Ones(layout->stencilBits));
+    return true;
+}
+
 bool DepthStencilMasks(D3DFORMAT format, uint64_t* depthMask, uint64_t* stencilMask) {
     const DepthLayout* layout = FindDepthLayout(format);
     if (!layout) return false;

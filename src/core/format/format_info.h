@@ -5,8 +5,9 @@
 //
 // One row per format lives in format_table.cpp; everything that asks "how big
 // is a pixel of F" or "how many depth bits has F" reads that row, so adding a
-// format is one line there (and its codec in color_codec.cpp /
-// depth_stencil_codec.cpp when it must be converted).
+// format is one line there (and its codec: texel_codec.h dispatches to
+// packed_codec.cpp, palette_codec.cpp, yuv_codec.cpp, dxt_codec.cpp /
+// dxt_encoder.cpp; depth in depth_stencil_codec.cpp).
 #pragma once
 
 #include <d3d9.h>
@@ -63,23 +64,32 @@ size_t SurfaceSize(const FormatInfo& info, unsigned width, unsigned height);
 // Converts a D3DCOLOR (A8R8G8B8) to the bit pattern of a plain color format,
 // written to dst (bytesPerBlock bytes, little-endian). Channels follow D3D9's
 // UNORM rule: stored = round(x * (2^n - 1)) with x = c / 255; X (unused) bits
-// are written as ones; float formats store x. Returns false (dst untouched)
-// for formats it cannot encode (luminance, bump, palette, video, DXT, depth:
-// issue 3 adds those).
+// are written as ones; float formats store x; luminance takes the BT.709
+// luma of the color. Implemented on the texel codec (texel_codec.h). Returns
+// false (dst untouched) for formats whose pixel is not one unsigned texel
+// (signed bump, palette, video, DXT, depth): use EncodeBlock for those.
 bool EncodeD3DColor(D3DFORMAT format, D3DCOLOR color, void* dst);
 
 // Reads one pixel of a plain color format back as D3DCOLOR: c = round(x * 255)
 // with x = stored / (2^n - 1). Channels the format lacks read as D3D9 samples
 // them: missing color channels 1.0 for float and two-channel formats
 // (R16F -> (r,1,1,1)), X and missing alpha 1.0 (0xff); A8 reads (0,0,0,a);
-// luminance replicates into r, g and b. Returns false for formats it cannot
-// decode.
+// luminance replicates into r, g and b. Returns false for the formats
+// EncodeD3DColor refuses (DecodeBlock decodes them to float4).
 bool DecodeToD3DColor(D3DFORMAT format, const void* src, D3DCOLOR* out);
 
 // Depth/stencil: encodes z in [0,1] (clamped) and the low stencilBits of
 // `stencil` into the format's bits (bytesPerBlock bytes, little-endian; X bits
 // written as 0). Returns false for non-depth formats.
 bool EncodeDepthStencil(D3DFORMAT format, float z, DWORD stencil, void* dst);
+
+// The inverse: z in [0,1] and the stencil value of one depth pixel (fixed
+// point z = stored / (2^n - 1), D32F_LOCKABLE the float as stored, D24FS8 the
+// 20e4 float). Lock exposes the bits of the lockable formats (D16_LOCKABLE,
+// D32F_LOCKABLE, D32_LOCKABLE, S8_LOCKABLE); the others decode too, for
+// soft9's own use. Either output may be NULL. Returns false for non-depth
+// formats.
+bool DecodeDepthStencil(D3DFORMAT format, const void* src, float* z, DWORD* stencil);
 
 // The bits of one pixel (as a little-endian integer of bytesPerBlock bytes)
 // that hold depth and stencil, so Clear(ZBUFFER) alone keeps stencil bits and
