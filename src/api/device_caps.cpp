@@ -34,6 +34,9 @@ void FillDeviceCaps(D3DDEVTYPE deviceType, D3DCAPS9* caps) {
     // blank, so IMMEDIATE and ONE (the two intervals every D3D9 device must
     // accept) are what Present does; TWO..FOUR would promise frame pacing.
     caps->PresentationIntervals = D3DPRESENT_INTERVAL_IMMEDIATE | D3DPRESENT_INTERVAL_ONE;
+    // GetRasterStatus reports a simulated raster at the mode's refresh rate
+    // (swap_chain.cpp), which is what this cap promises.
+    caps->Caps = D3DCAPS_READ_SCANLINE;
 
     // CreateDevice accepts D3DCREATE_HARDWARE_VERTEXPROCESSING and
     // D3DCREATE_PUREDEVICE (on Windows a device without these caps refuses

@@ -137,17 +137,17 @@ TEST_F(DeviceStateTest, GammaRampRoundTrips) {
     EXPECT_EQ(std::memcmp(&ramp, &custom, sizeof ramp), 0);
 }
 
-TEST_F(DeviceStateTest, RasterStatusFollowsTheReadScanlineCap) {
+TEST_F(DeviceStateTest, RasterStatusReadsTheSimulatedScanLine) {
     D3DCAPS9 caps;
     ASSERT_EQ(device->GetDeviceCaps(&caps), D3D_OK);
+    ASSERT_TRUE(caps.Caps & D3DCAPS_READ_SCANLINE);
     D3DRASTER_STATUS status;
-    if (caps.Caps & D3DCAPS_READ_SCANLINE) {
-        ASSERT_EQ(device->GetRasterStatus(0, &status), D3D_OK);
-        D3DDISPLAYMODE mode;
-        ASSERT_EQ(device->GetDisplayMode(0, &mode), D3D_OK);
-        EXPECT_LT(status.ScanLine, mode.Height);
-    } else {
-        EXPECT_EQ(device->GetRasterStatus(0, &status), D3DERR_INVALIDCALL);
+    ASSERT_EQ(device->GetRasterStatus(0, &status), D3D_OK);
+    D3DDISPLAYMODE mode;
+    ASSERT_EQ(device->GetDisplayMode(0, &mode), D3D_OK);
+    EXPECT_LT(status.ScanLine, mode.Height);
+    if (status.InVBlank) {
+        EXPECT_EQ(status.ScanLine, 0u);
     }
     EXPECT_EQ(device->GetRasterStatus(1, &status), D3DERR_INVALIDCALL);
     EXPECT_EQ(device->GetRasterStatus(0, nullptr), D3DERR_INVALIDCALL);

@@ -35,8 +35,9 @@ TEST(Direct3D9Caps, HalCaps) {
     EXPECT_EQ(caps.MasterAdapterOrdinal, 0u);
     EXPECT_EQ(caps.AdapterOrdinalInGroup, 0u);
     EXPECT_EQ(caps.NumberOfAdaptersInGroup, 1u);
+    // GetRasterStatus simulates a raster, so the scan line can be read.
+    EXPECT_EQ(caps.Caps, DWORD(D3DCAPS_READ_SCANLINE));
     // Nothing is drawn yet: those caps stay zero.
-    EXPECT_EQ(caps.Caps, 0u);
     EXPECT_EQ(caps.RasterCaps, 0u);
     EXPECT_EQ(caps.VertexProcessingCaps, 0u);
     EXPECT_EQ(caps.MaxActiveLights, 0u);
