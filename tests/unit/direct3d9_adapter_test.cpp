@@ -1,5 +1,5 @@
 // GetAdapterIdentifier, GetAdapterMonitor and GetAdapterLUID.
-#include "direct3d9_test_support.h"
+#include "device_test_support.h"
 
 #include <soft9/soft9.h>
 
@@ -11,12 +11,12 @@
 
 namespace {
 
-using soft9_test::ComPtr;
+using device_test::ComPtr;
 
 bool SameGuid(const GUID& a, const GUID& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(Direct3D9Adapter, IdentifierIsSoft9s) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     D3DADAPTER_IDENTIFIER9 id;
     std::memset(&id, 0xcc, sizeof id);
     ASSERT_EQ(d3d->GetAdapterIdentifier(D3DADAPTER_DEFAULT, 0, &id), D3D_OK);
@@ -43,8 +43,8 @@ TEST(Direct3D9Adapter, IdentifierIsSoft9s) {
 }
 
 TEST(Direct3D9Adapter, IdentifierIsStable) {
-    ComPtr<IDirect3D9> a = soft9_test::MakeD3D9();
-    ComPtr<IDirect3D9Ex> b = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9> a = device_test::MakeD3D();
+    ComPtr<IDirect3D9Ex> b = device_test::MakeD3DEx();
     D3DADAPTER_IDENTIFIER9 first, second, third;
     ASSERT_EQ(a->GetAdapterIdentifier(0, 0, &first), D3D_OK);
     ASSERT_EQ(a->GetAdapterIdentifier(0, D3DENUM_WHQL_LEVEL, &second), D3D_OK);
@@ -57,12 +57,12 @@ TEST(Direct3D9Adapter, IdentifierIsStable) {
 
 TEST(Direct3D9Adapter, WhqlLevelFollowsTheFlagAndTheInterface) {
     D3DADAPTER_IDENTIFIER9 id;
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     ASSERT_EQ(d3d->GetAdapterIdentifier(0, D3DENUM_WHQL_LEVEL, &id), D3D_OK);
     EXPECT_EQ(id.WHQLLevel, 0u);  // soft9 is not certified
 
     // 9Ex on Vista and later reports 1 without checking the driver.
-    ComPtr<IDirect3D9Ex> ex = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> ex = device_test::MakeD3DEx();
     ASSERT_EQ(ex->GetAdapterIdentifier(0, D3DENUM_WHQL_LEVEL, &id), D3D_OK);
     EXPECT_EQ(id.WHQLLevel, 1u);
     ASSERT_EQ(ex->GetAdapterIdentifier(0, 0, &id), D3D_OK);
@@ -71,18 +71,18 @@ TEST(Direct3D9Adapter, WhqlLevelFollowsTheFlagAndTheInterface) {
 
 TEST(Direct3D9Adapter, NoDriverVersionFlag) {
     D3DADAPTER_IDENTIFIER9 id;
-    ComPtr<IDirect3D9Ex> ex = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> ex = device_test::MakeD3DEx();
     ASSERT_EQ(ex->GetAdapterIdentifier(0, D3DENUM_NO_DRIVERVERSION, &id), D3D_OK);
     EXPECT_EQ(id.DriverVersion.QuadPart, 0);
     EXPECT_STREQ(id.Driver, "soft9.so");
 
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     ASSERT_EQ(d3d->GetAdapterIdentifier(0, D3DENUM_NO_DRIVERVERSION | D3DENUM_WHQL_LEVEL, &id), D3D_OK);
     EXPECT_EQ(id.DriverVersion.QuadPart, 0);
 }
 
 TEST(Direct3D9Adapter, IdentifierInvalidCalls) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     D3DADAPTER_IDENTIFIER9 id;
     std::memset(&id, 0xcc, sizeof id);
     EXPECT_EQ(d3d->GetAdapterIdentifier(1, 0, &id), D3DERR_INVALIDCALL);
@@ -94,21 +94,21 @@ TEST(Direct3D9Adapter, IdentifierInvalidCalls) {
 }
 
 TEST(Direct3D9Adapter, Monitor) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     const HMONITOR monitor = d3d->GetAdapterMonitor(D3DADAPTER_DEFAULT);
     EXPECT_NE(monitor, nullptr);
     EXPECT_EQ(d3d->GetAdapterMonitor(0), monitor);
-    ComPtr<IDirect3D9Ex> ex = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> ex = device_test::MakeD3DEx();
     EXPECT_EQ(ex->GetAdapterMonitor(0), monitor);
     EXPECT_EQ(d3d->GetAdapterMonitor(1), nullptr);
     EXPECT_EQ(d3d->GetAdapterMonitor(0xffffffffu), nullptr);
 }
 
 TEST(Direct3D9Adapter, Luid) {
-    ComPtr<IDirect3D9Ex> ex = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> ex = device_test::MakeD3DEx();
     LUID first, second;
     ASSERT_EQ(ex->GetAdapterLUID(0, &first), D3D_OK);
-    ComPtr<IDirect3D9Ex> other = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> other = device_test::MakeD3DEx();
     ASSERT_EQ(other->GetAdapterLUID(0, &second), D3D_OK);
     EXPECT_EQ(first.LowPart, second.LowPart);
     EXPECT_EQ(first.HighPart, second.HighPart);

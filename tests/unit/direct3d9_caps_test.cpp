@@ -1,7 +1,7 @@
 // IDirect3D9::GetDeviceCaps: one caps set for HAL and REF that claims what
 // soft9 implements after issue 3 (later issues raise it; update these
 // expectations with them).
-#include "direct3d9_test_support.h"
+#include "device_test_support.h"
 
 #include <d3d9.h>
 
@@ -11,7 +11,7 @@
 
 namespace {
 
-using soft9_test::ComPtr;
+using device_test::ComPtr;
 
 D3DCAPS9 Caps(IDirect3D9* d3d, D3DDEVTYPE type) {
     D3DCAPS9 caps;
@@ -21,7 +21,7 @@ D3DCAPS9 Caps(IDirect3D9* d3d, D3DDEVTYPE type) {
 }
 
 TEST(Direct3D9Caps, HalCaps) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     const D3DCAPS9 caps = Caps(d3d.get(), D3DDEVTYPE_HAL);
     EXPECT_EQ(caps.DeviceType, D3DDEVTYPE_HAL);
     EXPECT_EQ(caps.AdapterOrdinal, 0u);
@@ -51,7 +51,7 @@ TEST(Direct3D9Caps, HalCaps) {
 // Issue 3: the resource caps. No pow2 / square-only limits, since soft9 has
 // none.
 TEST(Direct3D9Caps, ResourceCaps) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     const D3DCAPS9 caps = Caps(d3d.get(), D3DDEVTYPE_HAL);
     EXPECT_EQ(caps.TextureCaps,
               DWORD(D3DPTEXTURECAPS_MIPMAP | D3DPTEXTURECAPS_CUBEMAP | D3DPTEXTURECAPS_VOLUMEMAP |
@@ -73,7 +73,7 @@ TEST(Direct3D9Caps, ResourceCaps) {
 }
 
 TEST(Direct3D9Caps, RefHasTheSameCaps) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     D3DCAPS9 hal = Caps(d3d.get(), D3DDEVTYPE_HAL);
     const D3DCAPS9 ref = Caps(d3d.get(), D3DDEVTYPE_REF);
     EXPECT_EQ(ref.DeviceType, D3DDEVTYPE_REF);
@@ -82,8 +82,8 @@ TEST(Direct3D9Caps, RefHasTheSameCaps) {
 }
 
 TEST(Direct3D9Caps, SameForEveryCallAndInterface) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
-    ComPtr<IDirect3D9Ex> ex = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
+    ComPtr<IDirect3D9Ex> ex = device_test::MakeD3DEx();
     const D3DCAPS9 a = Caps(d3d.get(), D3DDEVTYPE_HAL);
     const D3DCAPS9 b = Caps(d3d.get(), D3DDEVTYPE_HAL);
     const D3DCAPS9 c = Caps(ex.get(), D3DDEVTYPE_HAL);
@@ -92,7 +92,7 @@ TEST(Direct3D9Caps, SameForEveryCallAndInterface) {
 }
 
 TEST(Direct3D9Caps, InvalidCalls) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     D3DCAPS9 caps;
     std::memset(&caps, 0xcc, sizeof caps);
     EXPECT_EQ(d3d->GetDeviceCaps(1, D3DDEVTYPE_HAL, &caps), D3DERR_INVALIDCALL);

@@ -1,6 +1,6 @@
 // CheckDeviceType, CheckDeviceFormat, CheckDepthStencilMatch,
 // CheckDeviceMultiSampleType and CheckDeviceFormatConversion.
-#include "direct3d9_test_support.h"
+#include "device_test_support.h"
 
 #include <d3d9.h>
 
@@ -10,7 +10,7 @@
 
 namespace {
 
-using soft9_test::ComPtr;
+using device_test::ComPtr;
 
 const D3DFORMAT kDisplayFormats[] = {D3DFMT_X8R8G8B8, D3DFMT_R5G6B5, D3DFMT_X1R5G5B5, D3DFMT_A2R10G10B10};
 const D3DFORMAT kBackBufferFormats[] = {D3DFMT_A2R10G10B10, D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8,
@@ -33,7 +33,7 @@ const D3DFORMAT kDepthStencils[] = {D3DFMT_D16,     D3DFMT_D16_LOCKABLE, D3DFMT_
 // ---- CheckDeviceType ----
 
 TEST(Direct3D9CheckDeviceType, WindowedTable) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (D3DDEVTYPE type : {D3DDEVTYPE_HAL, D3DDEVTYPE_REF}) {
         for (D3DFORMAT display : kDisplayFormats) {
             // A2R10G10B10 is a full-screen display format only.
@@ -63,7 +63,7 @@ TEST(Direct3D9CheckDeviceType, FullscreenTable) {
     const Pair allowed[] = {{D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8}, {D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8},
                             {D3DFMT_X1R5G5B5, D3DFMT_X1R5G5B5}, {D3DFMT_X1R5G5B5, D3DFMT_A1R5G5B5},
                             {D3DFMT_R5G6B5, D3DFMT_R5G6B5},     {D3DFMT_A2R10G10B10, D3DFMT_A2R10G10B10}};
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     std::vector<D3DFORMAT> candidates(std::begin(kBackBufferFormats), std::end(kBackBufferFormats));
     candidates.insert(candidates.end(), std::begin(kOtherFormats), std::end(kOtherFormats));
     candidates.push_back(D3DFMT_UNKNOWN);
@@ -83,7 +83,7 @@ TEST(Direct3D9CheckDeviceType, FullscreenTable) {
 }
 
 TEST(Direct3D9CheckDeviceType, InvalidCalls) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     EXPECT_EQ(d3d->CheckDeviceType(1, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8, TRUE), D3DERR_INVALIDCALL);
     EXPECT_EQ(d3d->CheckDeviceType(0, D3DDEVTYPE_SW, D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8, TRUE), D3DERR_INVALIDCALL);
     EXPECT_EQ(d3d->CheckDeviceType(0, D3DDEVTYPE(9), D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8, TRUE), D3DERR_INVALIDCALL);
@@ -94,7 +94,7 @@ TEST(Direct3D9CheckDeviceType, InvalidCalls) {
 // ---- CheckDeviceFormat ----
 
 TEST(Direct3D9CheckDeviceFormat, RenderTargets) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (D3DFORMAT display : kDisplayFormats) {
         for (D3DFORMAT f : kRenderTargets) {
             EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, display, D3DUSAGE_RENDERTARGET, D3DRTYPE_SURFACE, f),
@@ -113,7 +113,7 @@ TEST(Direct3D9CheckDeviceFormat, RenderTargets) {
 
 TEST(Direct3D9CheckDeviceFormat, DisplayModeFormatsAreRenderable) {
     // The seed: the device can render to every enumerated display-mode format.
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (D3DFORMAT f : kDisplayFormats) {
         ASSERT_GT(d3d->GetAdapterModeCount(0, f), 0u);
         EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, f, D3DUSAGE_RENDERTARGET, D3DRTYPE_SURFACE, f), D3D_OK);
@@ -121,7 +121,7 @@ TEST(Direct3D9CheckDeviceFormat, DisplayModeFormatsAreRenderable) {
 }
 
 TEST(Direct3D9CheckDeviceFormat, DepthStencils) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (D3DFORMAT f : kDepthStencils) {
         EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_DEPTHSTENCIL, D3DRTYPE_SURFACE, f),
                   D3D_OK) << f;
@@ -141,7 +141,7 @@ TEST(Direct3D9CheckDeviceFormat, DepthStencils) {
 }
 
 TEST(Direct3D9CheckDeviceFormat, PlainSurfaces) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     std::vector<D3DFORMAT> plain(std::begin(kRenderTargets), std::end(kRenderTargets));
     plain.push_back(D3DFMT_R8G8B8);
     for (D3DFORMAT f : plain) {
@@ -200,7 +200,7 @@ HRESULT Check(IDirect3D9* d3d, DWORD usage, D3DRESOURCETYPE type, D3DFORMAT f) {
 bool IsVolume(D3DRESOURCETYPE type) { return type == D3DRTYPE_VOLUMETEXTURE || type == D3DRTYPE_VOLUME; }
 
 TEST(Direct3D9CheckDeviceFormat, TextureMatrix) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     std::vector<D3DFORMAT> textures(std::begin(kCodecFormats), std::end(kCodecFormats));
     textures.insert(textures.end(), std::begin(kNoAutoGenFormats), std::end(kNoAutoGenFormats));
     for (D3DRESOURCETYPE type : kTextureTypes) {
@@ -235,7 +235,7 @@ TEST(Direct3D9CheckDeviceFormat, TextureMatrix) {
 }
 
 TEST(Direct3D9CheckDeviceFormat, RenderTargetTextures) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (D3DRESOURCETYPE type : kTextureTypes) {
         for (D3DFORMAT f : kRenderTargets) {
             SCOPED_TRACE(testing::Message() << "type " << type << " format " << f);
@@ -264,7 +264,7 @@ TEST(Direct3D9CheckDeviceFormat, RenderTargetTextures) {
 }
 
 TEST(Direct3D9CheckDeviceFormat, Buffers) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (DWORD usage : {DWORD(0), DWORD(D3DUSAGE_DYNAMIC | D3DUSAGE_WRITEONLY), DWORD(D3DUSAGE_SOFTWAREPROCESSING)}) {
         EXPECT_EQ(Check(d3d.get(), usage, D3DRTYPE_VERTEXBUFFER, D3DFMT_VERTEXDATA), D3D_OK);
         EXPECT_EQ(Check(d3d.get(), usage, D3DRTYPE_INDEXBUFFER, D3DFMT_INDEX16), D3D_OK);
@@ -279,7 +279,7 @@ TEST(Direct3D9CheckDeviceFormat, Buffers) {
 }
 
 TEST(Direct3D9CheckDeviceFormat, SurfacesRefuseTextureUsages) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (D3DFORMAT f : {D3DFMT_A8R8G8B8, D3DFMT_DXT1, D3DFMT_L8}) {
         EXPECT_EQ(Check(d3d.get(), D3DUSAGE_AUTOGENMIPMAP, D3DRTYPE_SURFACE, f), D3DERR_NOTAVAILABLE) << f;
         EXPECT_EQ(Check(d3d.get(), D3DUSAGE_DYNAMIC, D3DRTYPE_SURFACE, f), D3DERR_NOTAVAILABLE) << f;
@@ -290,7 +290,7 @@ TEST(Direct3D9CheckDeviceFormat, SurfacesRefuseTextureUsages) {
 }
 
 TEST(Direct3D9CheckDeviceFormat, AdapterFormatMustBeADisplayFormat) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (D3DFORMAT adapterFormat : {D3DFMT_A8R8G8B8, D3DFMT_A1R5G5B5, D3DFMT_A4R4G4B4, D3DFMT_D24S8}) {
         EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, adapterFormat, D3DUSAGE_RENDERTARGET, D3DRTYPE_SURFACE,
                                          D3DFMT_A8R8G8B8),
@@ -302,7 +302,7 @@ TEST(Direct3D9CheckDeviceFormat, AdapterFormatMustBeADisplayFormat) {
 }
 
 TEST(Direct3D9CheckDeviceFormat, InvalidCalls) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     const D3DFORMAT xrgb = D3DFMT_X8R8G8B8;
     EXPECT_EQ(d3d->CheckDeviceFormat(1, D3DDEVTYPE_HAL, xrgb, 0, D3DRTYPE_SURFACE, xrgb), D3DERR_INVALIDCALL);
     EXPECT_EQ(d3d->CheckDeviceFormat(0, D3DDEVTYPE_SW, xrgb, 0, D3DRTYPE_SURFACE, xrgb), D3DERR_INVALIDCALL);
@@ -318,7 +318,7 @@ TEST(Direct3D9CheckDeviceFormat, InvalidCalls) {
 // ---- CheckDepthStencilMatch ----
 
 TEST(Direct3D9CheckDepthStencilMatch, EveryDepthWithEveryRenderTarget) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (D3DFORMAT rt : kRenderTargets) {
         for (D3DFORMAT ds : kDepthStencils) {
             EXPECT_EQ(d3d->CheckDepthStencilMatch(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, rt, ds), D3D_OK) << rt << " " << ds;
@@ -341,7 +341,7 @@ TEST(Direct3D9CheckDepthStencilMatch, EveryDepthWithEveryRenderTarget) {
 // ---- CheckDeviceMultiSampleType ----
 
 TEST(Direct3D9CheckDeviceMultiSampleType, NoneOnly) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     std::vector<D3DFORMAT> formats(std::begin(kRenderTargets), std::end(kRenderTargets));
     formats.insert(formats.end(), std::begin(kDepthStencils), std::end(kDepthStencils));
     for (D3DFORMAT f : formats) {
@@ -366,7 +366,7 @@ TEST(Direct3D9CheckDeviceMultiSampleType, NoneOnly) {
 }
 
 TEST(Direct3D9CheckDeviceMultiSampleType, InvalidCalls) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     DWORD quality = 0;
     EXPECT_EQ(d3d->CheckDeviceMultiSampleType(1, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, TRUE, D3DMULTISAMPLE_NONE, &quality),
               D3DERR_INVALIDCALL);
@@ -380,7 +380,7 @@ TEST(Direct3D9CheckDeviceMultiSampleType, InvalidCalls) {
 // ---- CheckDeviceFormatConversion ----
 
 TEST(Direct3D9CheckDeviceFormatConversion, AmongTheColorFormats) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     const D3DFORMAT targets[] = {D3DFMT_X1R5G5B5,    D3DFMT_A1R5G5B5,    D3DFMT_R5G6B5,   D3DFMT_R8G8B8,
                                  D3DFMT_X8R8G8B8,    D3DFMT_A8R8G8B8,    D3DFMT_A2R10G10B10,
                                  D3DFMT_A2B10G10R10, D3DFMT_A8B8G8R8,    D3DFMT_X8B8G8R8};
@@ -404,7 +404,7 @@ TEST(Direct3D9CheckDeviceFormatConversion, AmongTheColorFormats) {
 
 // The answers are the same through an IDirect3D9Ex object.
 TEST(Direct3D9Checks, ExObjectAnswersTheSame) {
-    ComPtr<IDirect3D9Ex> ex = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> ex = device_test::MakeD3DEx();
     EXPECT_EQ(ex->CheckDeviceType(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8, FALSE), D3D_OK);
     EXPECT_EQ(ex->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_DEPTHSTENCIL, D3DRTYPE_SURFACE,
                                     D3DFMT_D24S8),

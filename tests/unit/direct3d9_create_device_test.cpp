@@ -3,7 +3,7 @@
 // full-screen mode rules) and, with a headless window, that the device it
 // returns belongs to it. Present-parameter and behavior-flag validation is
 // the device's and is tested in device_*_test.cpp.
-#include "direct3d9_test_support.h"
+#include "device_test_support.h"
 
 #include <soft9/soft9.h>
 
@@ -15,8 +15,8 @@
 
 namespace {
 
-using soft9_test::ComPtr;
-using soft9_test::RefCount;
+using device_test::ComPtr;
+using device_test::RefCount;
 
 struct HeadlessWindow {
     HWND hwnd;
@@ -59,7 +59,7 @@ D3DDISPLAYMODEEX ModeEx(UINT w, UINT h, D3DFORMAT format) {
 const DWORD kSoftwareVP = D3DCREATE_SOFTWARE_VERTEXPROCESSING;
 
 TEST(Direct3D9CreateDevice, InvalidArgumentsFailBeforeTheDevice) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     HWND hwnd = reinterpret_cast<HWND>(0x1234);  // never reached: the checks come first
     D3DPRESENT_PARAMETERS pp = Windowed(hwnd);
     const D3DPRESENT_PARAMETERS original = pp;
@@ -81,7 +81,7 @@ TEST(Direct3D9CreateDevice, InvalidArgumentsFailBeforeTheDevice) {
 }
 
 TEST(Direct3D9CreateDeviceEx, FullscreenModeRules) {
-    ComPtr<IDirect3D9Ex> d3d = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> d3d = device_test::MakeD3DEx();
     HWND hwnd = reinterpret_cast<HWND>(0x1234);  // never reached
     IDirect3DDevice9Ex* device = reinterpret_cast<IDirect3DDevice9Ex*>(1);
 
@@ -126,7 +126,7 @@ TEST(Direct3D9CreateDeviceEx, FullscreenModeRules) {
 TEST(Direct3D9CreateDevice, DeviceBelongsToItsDirect3DObject) {
     HeadlessWindow window(64, 32);
     ASSERT_NE(window.hwnd, nullptr);
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     D3DPRESENT_PARAMETERS pp = Windowed(window.hwnd);
     IDirect3DDevice9* device = nullptr;
     ASSERT_EQ(d3d->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, window.hwnd, kSoftwareVP, &pp, &device), D3D_OK);
@@ -154,7 +154,7 @@ TEST(Direct3D9CreateDevice, DeviceBelongsToItsDirect3DObject) {
 
 TEST(Direct3D9CreateDevice, RefDeviceToo) {
     HeadlessWindow window(16, 16);
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     D3DPRESENT_PARAMETERS pp = Windowed(window.hwnd);
     IDirect3DDevice9* device = nullptr;
     ASSERT_EQ(d3d->CreateDevice(0, D3DDEVTYPE_REF, window.hwnd, kSoftwareVP, &pp, &device), D3D_OK);
@@ -167,7 +167,7 @@ TEST(Direct3D9CreateDevice, RefDeviceToo) {
 
 TEST(Direct3D9CreateDeviceEx, WindowedExDevice) {
     HeadlessWindow window(64, 32);
-    ComPtr<IDirect3D9Ex> d3d = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> d3d = device_test::MakeD3DEx();
     D3DPRESENT_PARAMETERS pp = Windowed(window.hwnd);
     IDirect3DDevice9Ex* device = nullptr;
     ASSERT_EQ(d3d->CreateDeviceEx(0, D3DDEVTYPE_HAL, window.hwnd, kSoftwareVP, &pp, nullptr, &device), D3D_OK);
@@ -182,7 +182,7 @@ TEST(Direct3D9CreateDeviceEx, WindowedExDevice) {
 
 TEST(Direct3D9CreateDeviceEx, CreateDeviceOnAnExObjectMakesAnExDevice) {
     HeadlessWindow window(64, 32);
-    ComPtr<IDirect3D9Ex> d3d = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> d3d = device_test::MakeD3DEx();
     D3DPRESENT_PARAMETERS pp = Windowed(window.hwnd);
     IDirect3DDevice9* device = nullptr;
     ASSERT_EQ(d3d->CreateDevice(0, D3DDEVTYPE_HAL, window.hwnd, kSoftwareVP, &pp, &device), D3D_OK);
@@ -194,7 +194,7 @@ TEST(Direct3D9CreateDeviceEx, CreateDeviceOnAnExObjectMakesAnExDevice) {
 
 TEST(Direct3D9CreateDeviceEx, FullscreenDeviceWithAMatchingMode) {
     HeadlessWindow window(640, 480);
-    ComPtr<IDirect3D9Ex> d3d = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> d3d = device_test::MakeD3DEx();
     D3DPRESENT_PARAMETERS pp = Fullscreen(window.hwnd, 640, 480, D3DFMT_A8R8G8B8);
     D3DDISPLAYMODEEX mode = ModeEx(640, 480, D3DFMT_X8R8G8B8);
     IDirect3DDevice9Ex* device = nullptr;

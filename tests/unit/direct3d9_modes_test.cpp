@@ -1,6 +1,6 @@
 // Display modes: GetAdapterModeCount / EnumAdapterModes / GetAdapterDisplayMode
 // and their 9Ex forms, against soft9's documented list.
-#include "direct3d9_test_support.h"
+#include "device_test_support.h"
 
 #include <d3d9.h>
 
@@ -12,14 +12,14 @@
 
 namespace {
 
-using soft9_test::ComPtr;
+using device_test::ComPtr;
 
 const std::pair<UINT, UINT> kSizes[] = {{640, 480},   {800, 600},  {1024, 768}, {1280, 720},  {1280, 800},
                                         {1280, 1024}, {1366, 768}, {1600, 900}, {1920, 1080}};
 const D3DFORMAT kModeFormats[] = {D3DFMT_X8R8G8B8, D3DFMT_R5G6B5, D3DFMT_X1R5G5B5, D3DFMT_A2R10G10B10};
 
 TEST(Direct3D9Modes, EveryModeFormatListsTheDocumentedSizes) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     for (D3DFORMAT format : kModeFormats) {
         SCOPED_TRACE(unsigned(format));
         const UINT count = d3d->GetAdapterModeCount(D3DADAPTER_DEFAULT, format);
@@ -44,7 +44,7 @@ TEST(Direct3D9Modes, EveryModeFormatListsTheDocumentedSizes) {
 TEST(Direct3D9Modes, AlphaIsIgnored) {
     // "Enumeration is limited to display modes that exactly match the format
     // (alpha is ignored)": A8R8G8B8 lists the X8R8G8B8 modes.
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     EXPECT_EQ(d3d->GetAdapterModeCount(0, D3DFMT_A8R8G8B8), d3d->GetAdapterModeCount(0, D3DFMT_X8R8G8B8));
     EXPECT_EQ(d3d->GetAdapterModeCount(0, D3DFMT_A1R5G5B5), d3d->GetAdapterModeCount(0, D3DFMT_X1R5G5B5));
     D3DDISPLAYMODE mode;
@@ -56,7 +56,7 @@ TEST(Direct3D9Modes, AlphaIsIgnored) {
 }
 
 TEST(Direct3D9Modes, OtherFormatsHaveNoModes) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     const D3DFORMAT none[] = {D3DFMT_UNKNOWN, D3DFMT_A4R4G4B4, D3DFMT_R8G8B8, D3DFMT_D24S8, D3DFMT_P8, D3DFORMAT(9999)};
     for (D3DFORMAT format : none) {
         EXPECT_EQ(d3d->GetAdapterModeCount(0, format), 0u) << unsigned(format);
@@ -66,7 +66,7 @@ TEST(Direct3D9Modes, OtherFormatsHaveNoModes) {
 }
 
 TEST(Direct3D9Modes, InvalidCalls) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     D3DDISPLAYMODE mode;
     std::memset(&mode, 0xcc, sizeof mode);
     EXPECT_EQ(d3d->GetAdapterModeCount(1, D3DFMT_X8R8G8B8), 0u);
@@ -79,7 +79,7 @@ TEST(Direct3D9Modes, InvalidCalls) {
 }
 
 TEST(Direct3D9Modes, CurrentDisplayMode) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     D3DDISPLAYMODE mode;
     ASSERT_EQ(d3d->GetAdapterDisplayMode(D3DADAPTER_DEFAULT, &mode), D3D_OK);
     EXPECT_EQ(mode.Width, 1920u);
@@ -114,7 +114,7 @@ D3DDISPLAYMODEEX EmptyModeEx() {
 }
 
 TEST(Direct3D9ModesEx, RoundTripMatchesThePlainEnumeration) {
-    ComPtr<IDirect3D9Ex> d3d = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> d3d = device_test::MakeD3DEx();
     for (D3DFORMAT format : kModeFormats) {
         SCOPED_TRACE(unsigned(format));
         for (D3DSCANLINEORDERING ordering : {D3DSCANLINEORDERING_UNKNOWN, D3DSCANLINEORDERING_PROGRESSIVE}) {
@@ -140,7 +140,7 @@ TEST(Direct3D9ModesEx, RoundTripMatchesThePlainEnumeration) {
 }
 
 TEST(Direct3D9ModesEx, FilterRules) {
-    ComPtr<IDirect3D9Ex> d3d = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> d3d = device_test::MakeD3DEx();
     // No interlaced modes.
     D3DDISPLAYMODEFILTER filter = Filter(D3DFMT_X8R8G8B8, D3DSCANLINEORDERING_INTERLACED);
     EXPECT_EQ(d3d->GetAdapterModeCountEx(0, &filter), 0u);
@@ -176,7 +176,7 @@ TEST(Direct3D9ModesEx, FilterRules) {
 }
 
 TEST(Direct3D9ModesEx, CurrentDisplayModeEx) {
-    ComPtr<IDirect3D9Ex> d3d = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> d3d = device_test::MakeD3DEx();
     D3DDISPLAYMODEEX ex = EmptyModeEx();
     D3DDISPLAYROTATION rotation = D3DDISPLAYROTATION(0);
     ASSERT_EQ(d3d->GetAdapterDisplayModeEx(0, &ex, &rotation), D3D_OK);

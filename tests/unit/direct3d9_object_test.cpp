@@ -1,6 +1,6 @@
 // Direct3DCreate9 / Direct3DCreate9Ex, COM identity and reference counting,
 // GetAdapterCount and RegisterSoftwareDevice.
-#include "direct3d9_test_support.h"
+#include "device_test_support.h"
 
 #include <d3d9.h>
 
@@ -8,8 +8,8 @@
 
 namespace {
 
-using soft9_test::ComPtr;
-using soft9_test::RefCount;
+using device_test::ComPtr;
+using device_test::RefCount;
 
 TEST(Direct3DCreate9, AcceptsTheSdkVersionsWindowsAccepts) {
     const UINT accepted[] = {D3D_SDK_VERSION, 32, 31, 32 | 0x80000000u, 31 | 0x80000000u, D3D9b_SDK_VERSION};
@@ -50,7 +50,7 @@ TEST(Direct3D9Object, ReferenceCounting) {
 }
 
 TEST(Direct3D9Object, QueryInterfaceOfAPlainObject) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     ASSERT_TRUE(d3d);
 
     void* out = nullptr;
@@ -75,7 +75,7 @@ TEST(Direct3D9Object, QueryInterfaceOfAPlainObject) {
 }
 
 TEST(Direct3D9Object, QueryInterfaceOfAnExObject) {
-    ComPtr<IDirect3D9Ex> d3d = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> d3d = device_test::MakeD3DEx();
     ASSERT_TRUE(d3d);
     const IID* iids[] = {&IID_IUnknown, &IID_IDirect3D9, &IID_IDirect3D9Ex};
     for (const IID* iid : iids) {
@@ -91,14 +91,14 @@ TEST(Direct3D9Object, QueryInterfaceOfAnExObject) {
 }
 
 TEST(Direct3D9Object, OneAdapter) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     EXPECT_EQ(d3d->GetAdapterCount(), 1u);
-    ComPtr<IDirect3D9Ex> ex = soft9_test::MakeD3D9Ex();
+    ComPtr<IDirect3D9Ex> ex = device_test::MakeD3DEx();
     EXPECT_EQ(ex->GetAdapterCount(), 1u);
 }
 
 TEST(Direct3D9Object, RegisterSoftwareDeviceIsRefused) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     int dummy = 0;
     EXPECT_EQ(d3d->RegisterSoftwareDevice(&dummy), D3DERR_INVALIDCALL);
     EXPECT_EQ(d3d->RegisterSoftwareDevice(nullptr), D3DERR_INVALIDCALL);
@@ -108,7 +108,7 @@ TEST(Direct3D9Object, RegisterSoftwareDeviceIsRefused) {
 }
 
 TEST(Direct3D9Object, CMacrosReachTheSameMethods) {
-    ComPtr<IDirect3D9> d3d = soft9_test::MakeD3D9();
+    ComPtr<IDirect3D9> d3d = device_test::MakeD3D();
     EXPECT_EQ(IDirect3D9_GetAdapterCount(d3d.get()), 1u);
     EXPECT_EQ(IDirect3D9_AddRef(d3d.get()), 2u);
     EXPECT_EQ(IDirect3D9_Release(d3d.get()), 1u);
