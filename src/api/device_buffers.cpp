@@ -31,9 +31,10 @@ HRESULT STDMETHODCALLTYPE Device::CreateVertexBuffer(UINT Length, DWORD Usage, D
 }
 
 // Format is D3DFMT_INDEX16 or D3DFMT_INDEX32 ("the size of each index");
-// anything else is D3DERR_INVALIDCALL. soft9 reports MaxVertexIndex above
-// 0xFFFF, so INDEX32 is always available. Length is not checked against
-// the index size (the reference states no such rule; Wine has none).
+// anything else is D3DERR_INVALIDCALL. INDEX32 is accepted whatever the
+// caps say: MaxVertexIndex (raised above 0xFFFF by issue 4) limits which
+// indices a draw may use, not which buffers exist. Length is not checked
+// against the index size (the reference states no such rule; Wine has none).
 HRESULT STDMETHODCALLTYPE Device::CreateIndexBuffer(UINT Length, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
                                                     IDirect3DIndexBuffer9** ppIndexBuffer, HANDLE* pSharedHandle) {
     if (!ppIndexBuffer) return D3DERR_INVALIDCALL;

@@ -174,7 +174,9 @@ TYPED_TEST(BufferLockTest, EveryFlagIsAcceptedAndStaticBuffersIgnoreDiscard) {
                 ASSERT_EQ(buffer->Lock(0, 0, &data, flag), D3D_OK);
                 // Nothing else reads the buffer, so even DISCARD need not move it.
                 EXPECT_EQ(data, base);
-                if (!(usage & D3DUSAGE_DYNAMIC)) EXPECT_EQ(static_cast<uint8_t*>(data)[31], 0x5a);
+                if (!(usage & D3DUSAGE_DYNAMIC)) {
+                    EXPECT_EQ(static_cast<uint8_t*>(data)[31], 0x5a);
+                }
                 EXPECT_EQ(buffer->Unlock(), D3D_OK);
             }
         }
