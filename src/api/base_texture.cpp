@@ -3,8 +3,10 @@
 
 #include "api/device.h"
 #include "api/texture_levels.h"
+#include "core/raster/grid_texel.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace soft9 {
 
@@ -30,36 +32,60 @@ DWORD MinFilterCap(D3DTEXTUREFILTERTYPE filter) {
     }
 }
 
-// One level from the next larger one: POINT takes the first texel of each
-// 2x2(x2) footprint, every other filter averages the footprint (box filter,
-// rounded to nearest), through the format's D3DCOLOR codec.
+// One level from the next larger one: POINT copies the first texel of each
+// 2x2(x2) footprint, every other filter averages the footprint (box filter),
+// through the float4 codec with channels on the format's integer grid
+// (grid_texel.h). So 10-bit, 16-bit and float levels keep their precision,
+// and the average of an integer grid is rounded once, to nearest with halves
+// up: for 8-bit-per-channel formats (A8R8G8B8, L8, A8L8, ...) exactly the
+// (sum + count / 2) / count of the former D3DCOLOR path. Formats narrower
+// than 8 bits (R5G6B5, A4R4G4B4, ...) now average their own stored values
+// instead of their 8-bit expansions, which removes a double rounding and can
+// change a sub-level texel by one step. Formats without a per-texel codec
+// (DXT, palettized) are left as they are.
 void Downsample(const FormatInfo& info, const LevelMemory& src, const LevelMemory& dst, bool point) {
+    if (!CanDecodeGridTexels(info) || !CanEncodeGridTexels(info)) return;
+    const TexelGrid grid = GridOf(info);
     const unsigned bpp = info.bytesPerBlock;
+    if (point) {
+        // The first texel of each footprint, bit for bit.
+        for (UINT z = 0; z < dst.depth; ++z) {
+            for (UINT y = 0; y < dst.height; ++y) {
+                for (UINT x = 0; x < dst.width; ++x) {
+                    const UINT sx = std::min(src.width - 1, x * 2), sy = std::min(src.height - 1, y * 2);
+                    const UINT sz = std::min(src.depth - 1, z * 2);
+                    std::memcpy(dst.data + z * dst.slicePitch + y * dst.rowPitch + x * bpp,
+                                src.data + sz * src.slicePitch + sy * src.rowPitch + sx * bpp, bpp);
+                }
+            }
+        }
+        return;
+    }
+    const UINT zs = src.depth > 1 ? 2 : 1;
+    const UINT ys = src.height > 1 ? 2 : 1;
+    const UINT xs = src.width > 1 ? 2 : 1;
     for (UINT z = 0; z < dst.depth; ++z) {
         for (UINT y = 0; y < dst.height; ++y) {
             for (UINT x = 0; x < dst.width; ++x) {
-                unsigned sum[4] = {0, 0, 0, 0};
+                GridTexel sum = {{0, 0, 0, 0}};
                 unsigned count = 0;
-                const UINT zs = point ? 1 : (src.depth > 1 ? 2 : 1);
-                const UINT ys = point ? 1 : (src.height > 1 ? 2 : 1);
-                const UINT xs = point ? 1 : (src.width > 1 ? 2 : 1);
                 for (UINT dz = 0; dz < zs; ++dz) {
                     for (UINT dy = 0; dy < ys; ++dy) {
                         for (UINT dx = 0; dx < xs; ++dx) {
                             const UINT sx = std::min(src.width - 1, x * 2 + dx);
                             const UINT sy = std::min(src.height - 1, y * 2 + dy);
                             const UINT sz = std::min(src.depth - 1, z * 2 + dz);
-                            D3DCOLOR color = 0;
                             const uint8_t* p = src.data + sz * src.slicePitch + sy * src.rowPitch + sx * bpp;
-                            if (!DecodeToD3DColor(info.format, p, &color)) return;
-                            for (int c = 0; c < 4; ++c) sum[c] += (color >> (8 * c)) & 0xff;
+                            GridTexel texel;
+                            if (!DecodeGridTexel(grid, p, &texel)) return;
+                            for (int c = 0; c < 4; ++c) sum.c[c] += texel.c[c];
                             ++count;
                         }
                     }
                 }
-                D3DCOLOR out = 0;
-                for (int c = 0; c < 4; ++c) out |= D3DCOLOR((sum[c] + count / 2) / count) << (8 * c);
-                EncodeD3DColor(info.format, out, dst.data + z * dst.slicePitch + y * dst.rowPitch + x * bpp);
+                // count is 1, 2, 4 or 8: the division is exact.
+                for (double& c : sum.c) c /= double(count);
+                EncodeGridTexel(grid, sum, grid, dst.data + z * dst.slicePitch + y * dst.rowPitch + x * bpp);
             }
         }
     }
@@ -171,7 +197,7 @@ void TextureBase::GenerateMipSubLevelsImpl() {
 // change of level 0 (unlock, UpdateTexture, filter change), so
 // GenerateMipSubLevels (a hint that the application wants them now) finds
 // them done; it regenerates anyway, which is idempotent. Formats without a
-// D3DCOLOR codec (DXT, bump, depth) keep their sub-levels as they are.
+// per-texel float4 codec (DXT, palettized) keep their sub-levels as they are.
 void TextureBase::RegenerateIfAutoGen() {
     if (!spec_.autoGen) return;
     const bool point = autoGenFilter_ == D3DTEXF_POINT;

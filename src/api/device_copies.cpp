@@ -1,10 +1,14 @@
 // Device methods for copies between surfaces: UpdateSurface, StretchRect,
 // ColorFill. The validation follows the D3D9 reference pages of each method
 // (quoted at each function); the pixels move in core/raster (blit.h, clear.h).
+#include "api/base_texture.h"
 #include "api/device.h"
 #include "api/surface.h"
 #include "core/raster/blit.h"
 #include "core/raster/clear.h"
+#include "core/format/texel_codec.h"
+
+#include <new>
 
 namespace soft9 {
 namespace {
@@ -62,6 +66,46 @@ BlitSurface MemoryOf(const Surface& surface) {
     return {surface.Data(), surface.Pitch(), surface.Width(), surface.Height(), &surface.Info()};
 }
 
+// The texture behind a level surface, with the face and level it is, or
+// nullptr for surfaces that are no texture level.
+TextureBase* LevelTexture(const Surface& surface, UINT* face, UINT* level) {
+    SurfaceLevelOwner* owner = surface.LevelOwner();
+    if (!owner) return nullptr;
+    void* implementation = nullptr;
+    if (FAILED(owner->CountingObject()->QueryInterface(kTextureImplementationIid, &implementation))) return nullptr;
+    TextureBase* texture = static_cast<TextureBase*>(implementation);
+    for (UINT f = 0; f < texture->Faces(); ++f) {
+        for (UINT l = 0; l < texture->Spec().levels; ++l) {
+            if (texture->Level(f, l).data == surface.Data()) {
+                *face = f;
+                *level = l;
+                return texture;
+            }
+        }
+    }
+    return nullptr;
+}
+
+// After UpdateSurface wrote `rect` of a texture level: "The destination
+// surface of IDirect3DDevice9::UpdateSurface is also marked dirty
+// automatically" (IDirect3DTexture9::AddDirtyRect). Dirty regions live on
+// level 0 only, so a sub-level's rectangle is scaled up to level 0 (covering
+// at least what was written; more is allowed). A write to level 0 of an
+// AUTOGENMIPMAP texture regenerates its sub-levels, as every other change of
+// level 0 does in soft9.
+void NoteTextureLevelWrite(const Surface& surface, const BlitRect& rect) {
+    UINT face = 0, level = 0;
+    TextureBase* texture = LevelTexture(surface, &face, &level);
+    if (!texture) return;
+    const D3DBOX box = {rect.left << level, rect.top << level, rect.right << level, rect.bottom << level, 0, 1};
+    try {
+        texture->AddDirty(face, &box);
+    } catch (const std::bad_alloc&) {
+        texture->AddDirty(face, nullptr);  // cannot record the box: everything is dirty
+    }
+    if (level == 0) texture->RegenerateIfAutoGen();
+}
+
 }  // namespace
 
 // UpdateSurface: "The source surface must have been created with
@@ -80,6 +124,7 @@ BlitSurface MemoryOf(const Surface& surface) {
 // (Wine agrees; the reference only says "the entire surface is copied").
 // Block formats (DXT, YUY2/UYVY) copy whole blocks: both rectangles must
 // start on a block boundary and end on one or at their surface's edge.
+// A texture-level destination is marked dirty (NoteTextureLevelWrite).
 HRESULT STDMETHODCALLTYPE Device::UpdateSurface(IDirect3DSurface9* sourceSurface, const RECT* sourceRect,
                                                 IDirect3DSurface9* destinationSurface, const POINT* destPoint) {
     const auto guard = Guard();
@@ -116,6 +161,7 @@ HRESULT STDMETHODCALLTYPE Device::UpdateSurface(IDirect3DSurface9* sourceSurface
         return D3DERR_INVALIDCALL;
     }
     CopyPixels(MemoryOf(*source), src, MemoryOf(*dest), dst.left, dst.top);
+    NoteTextureLevelWrite(*dest, dst);
     return D3D_OK;
 }
 
@@ -242,11 +288,19 @@ HRESULT STDMETHODCALLTYPE Device::StretchRect(IDirect3DSurface9* sourceSurface, 
 // render-target texture surface, or an off-screen plain surface with a
 // pool type of D3DPOOL_DEFAULT." pRect NULL fills the whole surface; a
 // rectangle must be non-empty and inside the surface (Windows refuses
-// others rather than clipping them). The color is converted to the
-// surface's format by the D3DCOLOR codec (EncodeD3DColor); formats it
-// cannot encode (luminance, bump, palettized, DXT; YUY2/UYVY, which
-// soft9 cannot create in D3DPOOL_DEFAULT) are refused. Locked surfaces are
-// refused. Inside BeginScene/EndScene is allowed (as for Clear).
+// others rather than clipping them). "ColorFill will work with all
+// formats": the color, as float4 (c / 255 per channel), is encoded by the
+// float4 codec (EncodeBlock), so every format soft9 encodes fills:
+// luminance (BT.709 luma of the color), A8 (alpha only), float formats
+// (c / 255), bump formats (the channels' [0, 1] part, c / 255 * (2^(n-1) -
+// 1): D3DCOLOR has no sign), YUY2/UYVY (the color as BT.601 Y'CbCr in every
+// macro-pixel; CheckDeviceFormat offers them as D3DPOOL_DEFAULT plain
+// surfaces) and DXT (every block encodes the color). For the block formats
+// (2x1 for YUY2/UYVY, 4x4 for DXT) the rectangle must start on a block
+// boundary and end on one or at the surface's edge (soft9's choice: part
+// of a 4:2:2 macro-pixel would change its neighbour's chroma). Palettized
+// formats (no encoder) are refused. Locked surfaces are refused. Inside
+// BeginScene/EndScene is allowed (as for Clear).
 HRESULT STDMETHODCALLTYPE Device::ColorFill(IDirect3DSurface9* surfacePointer, const RECT* rect, D3DCOLOR color) {
     const auto guard = Guard();
     Surface* surface = OwnSurface(this, surfacePointer);
@@ -259,14 +313,23 @@ HRESULT STDMETHODCALLTYPE Device::ColorFill(IDirect3DSurface9* surfacePointer, c
     BlitRect area;
     if (!ResolveRect(rect, *surface, &area)) return D3DERR_INVALIDCALL;
     const FormatInfo& info = surface->Info();
-    uint8_t pixel[16] = {};
-    if (!PlainBlocks(info) || info.bytesPerBlock > sizeof pixel || !EncodeD3DColor(info.format, color, pixel)) {
+    unsigned bw = 0, bh = 0;
+    if (info.kind == FormatKind::Depth || !CanEncodeTexels(info.format) || !TexelBlockSize(info.format, &bw, &bh) ||
+        bw != info.blockWidth || bh != info.blockHeight || bw * bh > 16 || info.bytesPerBlock > 16 ||
+        !BlockAligned(info, area, surface->Width(), surface->Height())) {
         return D3DERR_INVALIDCALL;
     }
-    const ClearTarget target = {surface->Data(), surface->Pitch(), surface->Width(), surface->Height(),
-                                info.bytesPerBlock};
-    const ClearRect fill = {area.left, area.top, area.right, area.bottom};
-    FillRects(target, &fill, 1, pixel);
+    const auto channel = [color](unsigned shift) { return float(double((color >> shift) & 0xff) / 255.0); };
+    const Float4 texel = {channel(16), channel(8), channel(0), channel(24)};
+    Float4 texels[16];
+    for (Float4& t : texels) t = texel;
+    uint8_t block[16] = {};
+    if (!EncodeBlock(info.format, texels, block)) return D3DERR_INVALIDCALL;
+    // Blocks as the fill's pixels.
+    const ClearTarget target = {surface->Data(), surface->Pitch(), (surface->Width() + bw - 1) / bw,
+                                (surface->Height() + bh - 1) / bh, info.bytesPerBlock};
+    const ClearRect fill = {area.left / bw, area.top / bh, (area.right + bw - 1) / bw, (area.bottom + bh - 1) / bh};
+    FillRects(target, &fill, 1, block);
     return D3D_OK;
 }
 

@@ -1,5 +1,7 @@
 #include "core/raster/blit.h"
 
+#include "core/raster/grid_texel.h"
+
 #include "core/sched/worker_pool.h"
 
 #include <algorithm>
@@ -34,56 +36,11 @@ void ForEachBand(unsigned height, size_t pixels, const RowsFn& rows) {
     });
 }
 
-// One pixel as four channels (r, g, b, a).
-//
-// The conversion goes through D3DCOLOR (DecodeToD3DColor/EncodeD3DColor),
-// the codec issue 2 landed: exact for formats of up to 8 bits per channel,
-// 8-bit precision for wider ones. When the float4 codec of issue 3 lands,
-// these two functions are the only place to switch.
-//
-// Channels are kept on the 0..255 scale of D3DCOLOR, not normalized: with
-// dyadic filter weights (0.25, 0.5, ...) the interpolation is then exact in
-// doubles, so ties round the way the definition says (half up).
-struct Texel {
-    double c[4];
-};
-
-bool DecodeTexel(D3DFORMAT format, const uint8_t* src, Texel* out) {
-    D3DCOLOR color;
-    if (!DecodeToD3DColor(format, src, &color)) return false;
-    out->c[0] = double((color >> 16) & 0xff);
-    out->c[1] = double((color >> 8) & 0xff);
-    out->c[2] = double(color & 0xff);
-    out->c[3] = double((color >> 24) & 0xff);
-    return true;
-}
-
-D3DCOLOR ToByte(double x) {
-    if (!(x > 0.0)) return 0;  // also NaN
-    if (x >= 255.0) return 255;
-    return D3DCOLOR(std::floor(x + 0.5));
-}
-
-void EncodeTexel(D3DFORMAT format, const Texel& texel, uint8_t* dst) {
-    const D3DCOLOR color = (ToByte(texel.c[3]) << 24) | (ToByte(texel.c[0]) << 16) | (ToByte(texel.c[1]) << 8) |
-                           ToByte(texel.c[2]);
-    EncodeD3DColor(format, color, dst);
-}
-
-bool Decodable(D3DFORMAT format) {
-    const FormatInfo* info = FindFormat(format);
-    if (!info || info->blockWidth != 1 || info->blockHeight != 1 || info->bytesPerBlock > 16) return false;
-    uint8_t zero[16] = {};
-    D3DCOLOR ignored;
-    return DecodeToD3DColor(format, zero, &ignored);
-}
-
-bool Encodable(D3DFORMAT format) {
-    const FormatInfo* info = FindFormat(format);
-    if (!info || info->blockWidth != 1 || info->blockHeight != 1 || info->bytesPerBlock > 16) return false;
-    uint8_t scratch[16];
-    return EncodeD3DColor(format, 0, scratch);
-}
+// Conversion and filtering go through the float4 codec with channels held
+// on their format's integer grid (grid_texel.h): full precision for 10-bit,
+// 16-bit and float formats, and exact ties (rounded half up) for the
+// dyadic weights of 2:1 and 1:2 stretches.
+using Texel = GridTexel;
 
 // Point sampling: the source texel whose area [i, i+1) holds the center of
 // destination pixel d, that is floor((d + 0.5) * srcSize / dstSize), in
@@ -141,7 +98,8 @@ void CopyPixels(const BlitSurface& src, const BlitRect& srcRect, const BlitSurfa
 bool CanStretchPixels(D3DFORMAT from, D3DFORMAT to) {
     const FormatInfo* info = FindFormat(from);
     if (from == to && info && info->blockWidth == 1 && info->blockHeight == 1) return true;
-    return Decodable(from) && Encodable(to);
+    const FormatInfo* out = FindFormat(to);
+    return info && out && CanDecodeGridTexels(*info) && CanEncodeGridTexels(*out);
 }
 
 void StretchPixels(const BlitSurface& src, const BlitRect& srcRect, const BlitSurface& dst, const BlitRect& dstRect,
@@ -150,6 +108,7 @@ void StretchPixels(const BlitSurface& src, const BlitRect& srcRect, const BlitSu
     const unsigned dw = dstRect.Width(), dh = dstRect.Height();
     const unsigned srcBpp = src.info->bytesPerBlock, dstBpp = dst.info->bytesPerBlock;
     const D3DFORMAT srcFormat = src.info->format, dstFormat = dst.info->format;
+    const TexelGrid srcGrid = GridOf(*src.info), dstGrid = GridOf(*dst.info);
     const size_t pixels = size_t(dw) * dh;
     const auto srcPixel = [&](unsigned x, unsigned y) {
         return src.data + size_t(srcRect.top + y) * src.pitch + size_t(srcRect.left + x) * srcBpp;
@@ -172,8 +131,8 @@ void StretchPixels(const BlitSurface& src, const BlitRect& srcRect, const BlitSu
                         std::memcpy(out, in, dstBpp);
                     } else {
                         Texel t;
-                        DecodeTexel(srcFormat, in, &t);
-                        EncodeTexel(dstFormat, t, out);
+                        DecodeGridTexel(srcGrid, in, &t);
+                        EncodeGridTexel(srcGrid, t, dstGrid, out);
                     }
                 }
             }
@@ -189,8 +148,8 @@ void StretchPixels(const BlitSurface& src, const BlitRect& srcRect, const BlitSu
         for (unsigned y = top; y < bottom; ++y) {
             const LinearTap v = LinearIndex(y, sh, dh);
             for (unsigned x = 0; x < sw; ++x) {
-                DecodeTexel(srcFormat, srcPixel(x, v.i0), &row0[x]);
-                DecodeTexel(srcFormat, srcPixel(x, v.i1), &row1[x]);
+                DecodeGridTexel(srcGrid, srcPixel(x, v.i0), &row0[x]);
+                DecodeGridTexel(srcGrid, srcPixel(x, v.i1), &row1[x]);
             }
             uint8_t* out = dstRow(y);
             for (unsigned x = 0; x < dw; ++x, out += dstBpp) {
@@ -201,7 +160,7 @@ void StretchPixels(const BlitSurface& src, const BlitRect& srcRect, const BlitSu
                     const double bot0 = row1[h.i0].c[c] * (1.0 - h.w1) + row1[h.i1].c[c] * h.w1;
                     t.c[c] = top0 * (1.0 - v.w1) + bot0 * v.w1;
                 }
-                EncodeTexel(dstFormat, t, out);
+                EncodeGridTexel(srcGrid, t, dstGrid, out);
             }
         }
     });

@@ -44,8 +44,8 @@ void CopyPixels(const BlitSurface& src, const BlitRect& srcRect, const BlitSurfa
                 unsigned dstY);
 
 // Whether StretchPixels can read `from` and write `to`: the same format of
-// 1x1 blocks (copied bit for bit under POINT), or two formats the pixel
-// codec converts.
+// 1x1 blocks (copied bit for bit under POINT), or two formats of 1x1 blocks
+// the float4 codec decodes and encodes without a palette.
 bool CanStretchPixels(D3DFORMAT from, D3DFORMAT to);
 
 // Resamples srcRect into dstRect (both inside their surfaces, formats with
@@ -54,8 +54,10 @@ bool CanStretchPixels(D3DFORMAT from, D3DFORMAT to);
 // interpolates the four texels around the center with D3D9's texel-center
 // convention (texel i covers [i, i+1), its center at i + 0.5), clamping to
 // the edges of srcRect. Same-format POINT copies are exact for every
-// format; everything else goes through the format codec (decode, filter,
-// encode with round-to-nearest). src and dst must not share memory.
+// format; everything else goes through the float4 codec with channels on
+// their format's integer grid (grid_texel.h: full precision for 10-bit,
+// 16-bit and float formats; one round-to-nearest, halves up, onto the
+// destination's grid). src and dst must not share memory.
 void StretchPixels(const BlitSurface& src, const BlitRect& srcRect, const BlitSurface& dst, const BlitRect& dstRect,
                    BlitFilter filter);
 
