@@ -103,9 +103,16 @@ TEST_F(MipGenPrecisionTest, R32FAveragesInFloat) {
     EXPECT_EQ(Generate(D3DFMT_R32F, 4, texels), FloatBits(float(mean)));
 }
 
+// POINT generation needs D3DPTFILTERCAPS_MINFPOINT (issue 5 claims it);
+// until then SetAutoGenFilterType(POINT) must be refused and change nothing.
 TEST_F(MipGenPrecisionTest, PointFilterCopiesTheFirstTexelBitForBit) {
     if (!(Caps(dev()).TextureFilterCaps & D3DPTFILTERCAPS_MINFPOINT)) {
-        GTEST_SKIP() << "no D3DPTFILTERCAPS_MINFPOINT yet: SetAutoGenFilterType(POINT) is refused";
+        auto t = MakeTexture(dev(), 2, 2, 0, D3DUSAGE_AUTOGENMIPMAP, D3DFMT_A16B16G16R16F, D3DPOOL_MANAGED);
+        ASSERT_TRUE(t);
+        const D3DTEXTUREFILTERTYPE before = t->GetAutoGenFilterType();
+        EXPECT_EQ(t->SetAutoGenFilterType(D3DTEXF_POINT), D3DERR_INVALIDCALL);
+        EXPECT_EQ(t->GetAutoGenFilterType(), before);
+        return;
     }
     const uint64_t texels[4] = {Abgr16(0x7c00, 0xfc00, 0x0001, 0x3555), 0, 0, 0};  // inf, -inf, denormal
     EXPECT_EQ(Generate(D3DFMT_A16B16G16R16F, 8, texels, D3DTEXF_POINT), texels[0]);
