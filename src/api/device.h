@@ -17,6 +17,8 @@
 
 #include "api/base_texture.h"
 #include "api/com_object.h"
+#include "api/fixed_function_state.h"
+#include "api/vertex_input_state.h"
 
 #include <d3d9.h>
 
@@ -331,6 +333,8 @@ private:
     D3DVIEWPORT9 viewport_{};
     RECT scissorRect_{};
     DWORD renderStates_[kRenderStateCount] = {};
+    VertexInputState vertexInput_;     // issue 4: vertex_input_state.h
+    FixedFunctionState fixedFunction_; // issue 4: fixed_function_state.h
     bool inScene_ = false;
     BOOL softwareVertexProcessing_ = FALSE;
     float nPatchSegments_ = 0.0f;

@@ -8,38 +8,6 @@ namespace soft9 {
 
 // ---- issue 4: the vertex pipeline (transforms, lights, declarations, streams, draws) ----
 
-HRESULT STDMETHODCALLTYPE Device::SetTransform(D3DTRANSFORMSTATETYPE /*State*/, const D3DMATRIX* /*pMatrix*/) {
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::GetTransform(D3DTRANSFORMSTATETYPE /*State*/, D3DMATRIX* /*pMatrix*/) {
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::MultiplyTransform(D3DTRANSFORMSTATETYPE /*State*/, const D3DMATRIX* /*pMatrix*/) {
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::SetMaterial(const D3DMATERIAL9* /*pMaterial*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::GetMaterial(D3DMATERIAL9* /*pMaterial*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::SetLight(DWORD /*Index*/, const D3DLIGHT9* /*pLight*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::GetLight(DWORD /*Index*/, D3DLIGHT9* /*pLight*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::LightEnable(DWORD /*Index*/, BOOL /*Enable*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::GetLightEnable(DWORD /*Index*/, BOOL* /*pEnable*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::SetClipPlane(DWORD /*Index*/, const float* /*pPlane*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::GetClipPlane(DWORD /*Index*/, float* /*pPlane*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::SetClipStatus(const D3DCLIPSTATUS9* /*pClipStatus*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::GetClipStatus(D3DCLIPSTATUS9* /*pClipStatus*/) { return D3DERR_INVALIDCALL; }
-
 HRESULT STDMETHODCALLTYPE Device::DrawPrimitive(D3DPRIMITIVETYPE /*PrimitiveType*/, UINT /*StartVertex*/,
                                                 UINT /*PrimitiveCount*/) {
     return D3DERR_INVALIDCALL;
@@ -68,51 +36,6 @@ HRESULT STDMETHODCALLTYPE Device::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE /*Prim
 HRESULT STDMETHODCALLTYPE Device::ProcessVertices(UINT /*SrcStartIndex*/, UINT /*DestIndex*/, UINT /*VertexCount*/,
                                                   IDirect3DVertexBuffer9* /*pDestBuffer*/,
                                                   IDirect3DVertexDeclaration9* /*pVertexDecl*/, DWORD /*Flags*/) {
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::CreateVertexDeclaration(const D3DVERTEXELEMENT9* /*pVertexElements*/,
-                                                          IDirect3DVertexDeclaration9** ppDecl) {
-    if (ppDecl) *ppDecl = nullptr;
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::SetVertexDeclaration(IDirect3DVertexDeclaration9* /*pDecl*/) {
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::GetVertexDeclaration(IDirect3DVertexDeclaration9** ppDecl) {
-    if (ppDecl) *ppDecl = nullptr;
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::SetFVF(DWORD /*FVF*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::GetFVF(DWORD* /*pFVF*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::SetStreamSource(UINT /*StreamNumber*/, IDirect3DVertexBuffer9* /*pStreamData*/,
-                                                  UINT /*OffsetInBytes*/, UINT /*Stride*/) {
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::GetStreamSource(UINT /*StreamNumber*/, IDirect3DVertexBuffer9** ppStreamData,
-                                                  UINT* /*pOffsetInBytes*/, UINT* /*pStride*/) {
-    if (ppStreamData) *ppStreamData = nullptr;
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::SetStreamSourceFreq(UINT /*StreamNumber*/, UINT /*Setting*/) {
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::GetStreamSourceFreq(UINT /*StreamNumber*/, UINT* /*pSetting*/) {
-    return D3DERR_INVALIDCALL;
-}
-
-HRESULT STDMETHODCALLTYPE Device::SetIndices(IDirect3DIndexBuffer9* /*pIndexData*/) { return D3DERR_INVALIDCALL; }
-
-HRESULT STDMETHODCALLTYPE Device::GetIndices(IDirect3DIndexBuffer9** ppIndexData) {
-    if (ppIndexData) *ppIndexData = nullptr;
     return D3DERR_INVALIDCALL;
 }
 
