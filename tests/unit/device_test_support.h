@@ -99,6 +99,19 @@ struct DeviceFixture {
         device = MakeDevice(d3d.get(), window.get(), pp);
     }
 
+    D3DCAPS9 Caps() const {
+        D3DCAPS9 caps;
+        EXPECT_EQ(device->GetDeviceCaps(&caps), D3D_OK);
+        return caps;
+    }
+
+    // Reset to a windowed A8R8G8B8 swap chain sized from the window.
+    HRESULT ResetWindowed() const {
+        D3DPRESENT_PARAMETERS pp = WindowedParams(window.get());
+        pp.BackBufferFormat = D3DFMT_A8R8G8B8;
+        return device->Reset(&pp);
+    }
+
     ComPtr<IDirect3DSurface9> BackBuffer(UINT index = 0) const {
         IDirect3DSurface9* surface = nullptr;
         EXPECT_EQ(device->GetBackBuffer(0, index, D3DBACKBUFFER_TYPE_MONO, &surface), D3D_OK);

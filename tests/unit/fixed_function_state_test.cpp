@@ -92,17 +92,6 @@ class FixedFunctionStateTest : public ::testing::Test {
 protected:
     DeviceFixture f;
     IDirect3DDevice9* device = f.device.get();
-
-    D3DCAPS9 Caps() {
-        D3DCAPS9 caps;
-        EXPECT_EQ(device->GetDeviceCaps(&caps), D3D_OK);
-        return caps;
-    }
-    HRESULT ResetDevice() {
-        D3DPRESENT_PARAMETERS pp = WindowedParams(f.window.get());
-        pp.BackBufferFormat = D3DFMT_A8R8G8B8;
-        return device->Reset(&pp);
-    }
 };
 
 TEST_F(FixedFunctionStateTest, EveryTransformStartsAsIdentity) {
@@ -364,7 +353,7 @@ TEST_F(FixedFunctionStateTest, BoundaryLightsAreAccepted) {
 
 // D3D9: Index < D3DCAPS9::MaxUserClipPlanes, whatever the caps report.
 TEST_F(FixedFunctionStateTest, ClipPlanesFollowMaxUserClipPlanes) {
-    const DWORD count = Caps().MaxUserClipPlanes;
+    const DWORD count = f.Caps().MaxUserClipPlanes;
     for (DWORD i = 0; i < count; ++i) {
         float plane[4] = {9.0f, 9.0f, 9.0f, 9.0f};
         ASSERT_EQ(device->GetClipPlane(i, plane), D3D_OK);
@@ -411,7 +400,7 @@ TEST_F(FixedFunctionStateTest, ResetRestoresEveryDefault) {
     const D3DCLIPSTATUS9 status = {1, 2};
     ASSERT_EQ(device->SetClipStatus(&status), D3D_OK);
 
-    ASSERT_EQ(ResetDevice(), D3D_OK);
+    ASSERT_EQ(f.ResetWindowed(), D3D_OK);
 
     D3DMATRIX got;
     for (D3DTRANSFORMSTATETYPE state : {D3DTS_VIEW, D3DTS_WORLDMATRIX(255), D3DTS_TEXTURE7}) {

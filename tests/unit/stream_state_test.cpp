@@ -16,21 +16,10 @@ class StreamStateTest : public ::testing::Test {
 protected:
     DeviceFixture f;
     IDirect3DDevice9* device = f.device.get();
-
-    D3DCAPS9 Caps() {
-        D3DCAPS9 caps;
-        EXPECT_EQ(device->GetDeviceCaps(&caps), D3D_OK);
-        return caps;
-    }
-    HRESULT ResetDevice() {
-        D3DPRESENT_PARAMETERS pp = WindowedParams(f.window.get());
-        pp.BackBufferFormat = D3DFMT_A8R8G8B8;
-        return device->Reset(&pp);
-    }
 };
 
 TEST_F(StreamStateTest, StreamsStartUnboundWithFrequencyOne) {
-    const UINT streams = Caps().MaxStreams;
+    const UINT streams = f.Caps().MaxStreams;
     ASSERT_GE(streams, 1u);
     for (UINT s = 0; s < streams; ++s) {
         IDirect3DVertexBuffer9* vb = reinterpret_cast<IDirect3DVertexBuffer9*>(1);
@@ -102,7 +91,7 @@ TEST(StreamStateLifetimeTest, DeviceReleaseFreesBuffersOnlyItStillHeld) {
 }
 
 TEST_F(StreamStateTest, InvalidStreamSourceCallsChangeNothing) {
-    const D3DCAPS9 caps = Caps();
+    const D3DCAPS9 caps = f.Caps();
     ComPtr<IDirect3DVertexBuffer9> vb = MakeVertexBuffer(device, 256);
     ComPtr<IDirect3DVertexBuffer9> other = MakeVertexBuffer(device, 256);
     ASSERT_EQ(device->SetStreamSource(0, vb.get(), 0, 16), D3D_OK);
@@ -160,7 +149,7 @@ TEST_F(StreamStateTest, BufferOfAnotherDeviceIsRefused) {
 
 // "Efficiently Drawing Multiple Instances of Geometry".
 TEST_F(StreamStateTest, StreamSourceFreqInstancingRules) {
-    const UINT streams = Caps().MaxStreams;
+    const UINT streams = f.Caps().MaxStreams;
     // Stream 0: the geometry, INDEXEDDATA | instance count.
     ASSERT_EQ(device->SetStreamSourceFreq(0, D3DSTREAMSOURCE_INDEXEDDATA | 10u), D3D_OK);
     UINT freq = 0;
@@ -221,7 +210,7 @@ TEST_F(StreamStateTest, ResetUnbindsStreamsAndIndices) {
     ASSERT_EQ(device->SetStreamSource(0, vb.get(), 0, 16), D3D_OK);
     ASSERT_EQ(device->SetStreamSourceFreq(0, D3DSTREAMSOURCE_INDEXEDDATA | 4u), D3D_OK);
     ASSERT_EQ(device->SetIndices(ib.get()), D3D_OK);
-    ASSERT_EQ(ResetDevice(), D3D_OK);
+    ASSERT_EQ(f.ResetWindowed(), D3D_OK);
     IDirect3DVertexBuffer9* gotVb = reinterpret_cast<IDirect3DVertexBuffer9*>(1);
     UINT offset = 9, stride = 9, freq = 9;
     ASSERT_EQ(device->GetStreamSource(0, &gotVb, &offset, &stride), D3D_OK);
