@@ -3,6 +3,8 @@
 // quad's pixels; the loops hold no branches, so g++ vectorizes them.
 #include "core/pixel/texture_ops.h"
 
+#include "core/raster/quad_simd.h"
+
 #include <algorithm>
 
 namespace soft9 {
@@ -26,9 +28,10 @@ void WriteChannels(unsigned firstChannel, unsigned endChannel, const StageColors
         const float* x2 = source2 ? source2->Channel(c) : nullptr;
         // Through a local array: g++ -O2 then knows the result aliases no
         // input and vectorizes the loop.
+        // The saturation is Saturate's std::clamp, in SSE2 (ClampUnitFour).
         float result[kLanes];
-        for (unsigned i = 0; i < kLanes; ++i) result[i] = Saturate(value(x0, x1, x2, i));
-        std::copy(result, result + kLanes, out.Channel(c));
+        for (unsigned i = 0; i < kLanes; ++i) result[i] = value(x0, x1, x2, i);
+        ClampUnitFour(result, out.Channel(c));
     }
 }
 

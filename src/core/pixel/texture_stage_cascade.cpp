@@ -2,6 +2,8 @@
 // ApplyTextureOp), branch-free loops over the quad's pixels inside.
 #include "core/pixel/texture_stage_cascade.h"
 
+#include "core/raster/quad_simd.h"
+
 #include <algorithm>
 
 namespace soft9 {
@@ -75,46 +77,81 @@ const float* BlendAlpha(BlendAlphaSource source, unsigned stage, const TextureSt
     return nullptr;
 }
 
-TextureOpInputs OperationInputs(D3DTEXTUREOP op, const StageArgument (&arguments)[3], BlendAlphaSource blendAlpha,
-                                const TextureStage& stage, unsigned s, const TextureStageSetup& setup,
-                                const CascadeRegisters& registers, StageColors (&scratch)[3]) {
+TextureOpInputs OperationInputs(D3DTEXTUREOP op, uint8_t reads, const StageArgument (&arguments)[3],
+                                BlendAlphaSource blendAlpha, const TextureStage& stage, unsigned s,
+                                const TextureStageSetup& setup, const CascadeRegisters& registers,
+                                StageColors (&scratch)[3]) {
     TextureOpInputs inputs;
     for (unsigned a = 0; a < 3; ++a)
-        if (TextureOpReadsArgument(op, a)) inputs.argument[a] = ArgumentColors(arguments[a], s, registers, scratch[a]);
+        if ((reads >> a) & 1u) inputs.argument[a] = ArgumentColors(arguments[a], s, registers, scratch[a]);
     inputs.blendAlpha = BlendAlpha(blendAlpha, s, setup, registers);
     if (op == D3DTOP_PREMODULATE && stage.readsNextTexture) inputs.nextTexture = registers.inputs.texture[s + 1];
     return inputs;
+}
+
+// SELECTARG of an unmodified argument: its channels [first, end) saturated,
+// the same expression ApplyTextureOp evaluates (std::clamp, which
+// ClampUnitFour gives bit for bit), without the
+// generic operation's argument and channel dispatch.
+void SelectChannels(const StageColors& source, unsigned first, unsigned end, StageColors& out) {
+    for (unsigned c = first; c < end; ++c) ClampUnitFour(source.Channel(c), out.Channel(c));
+}
+
+// One operation (the color one on channels 0..2, or the alpha one on 3).
+void RunOperation(D3DTEXTUREOP op, uint8_t reads, int8_t selects, const StageArgument (&arguments)[3],
+                  BlendAlphaSource blendAlpha, const TextureStage& stage, unsigned s, const TextureStageSetup& setup,
+                  const CascadeRegisters& registers, unsigned first, unsigned end, StageColors& result) {
+    if (selects >= 0) {
+        SelectChannels(*SourceColors(arguments[selects], s, registers), first, end, result);
+        return;
+    }
+    StageColors scratch[3];
+    const TextureOpInputs inputs = OperationInputs(op, reads, arguments, blendAlpha, stage, s, setup, registers, scratch);
+    ApplyTextureOp(op, inputs, first, end, result);
 }
 
 }  // namespace
 
 void RunTextureStageCascade(const TextureStageSetup& setup, const TextureStageQuadInputs& inputs,
                             StageColors& color) {
-    StageColors current = *inputs.diffuse;  // CURRENT at stage 0 is the diffuse color
-    StageColors temp = BroadcastStageColor(0.0f, 0.0f, 0.0f, 0.0f);
-    const CascadeRegisters registers{inputs, &current, &temp};
+    // TEMP starts as (0, 0, 0, 0); only read when some stage uses it.
+    StageColors temp;
+    if (setup.usesTemp) temp = BroadcastStageColor(0.0f, 0.0f, 0.0f, 0.0f);
+    // CURRENT at stage 0 is the diffuse color; stage results alternate
+    // between two buffers, so CURRENT is never copied.
+    StageColors results[2];
+    unsigned next = 0;
+    CascadeRegisters registers{inputs, inputs.diffuse, &temp};
+
+    if (setup.singleSelection) {
+        const TextureStage& stage = setup.stages[0];
+        SelectChannels(*SourceColors(stage.colorArgument[stage.colorSelects], 0, registers), 0, 3, color);
+        SelectChannels(*SourceColors(stage.alphaArgument[stage.alphaSelects], 0, registers), 3, 4, color);
+        return;
+    }
 
     for (unsigned s = 0; s < setup.stageCount; ++s) {
         const TextureStage& stage = setup.stages[s];
         if (stage.bump) continue;  // perturbs the next stage's sampling only
 
-        StageColors scratch[3];
-        StageColors result;
-        const TextureOpInputs colorInputs = OperationInputs(stage.colorOp, stage.colorArgument, stage.colorBlendAlpha,
-                                                            stage, s, setup, registers, scratch);
-        ApplyTextureOp(stage.colorOp, colorInputs, 0, 3, result);
+        StageColors& result = results[next];
+        RunOperation(stage.colorOp, stage.colorReads, stage.colorSelects, stage.colorArgument, stage.colorBlendAlpha,
+                     stage, s, setup, registers, 0, 3, result);
         if (stage.colorOp == D3DTOP_DOTPRODUCT3) {
             // "replicate the sum to all color channels, including alpha"
             std::copy(result.r, result.r + kLanes, result.a);
         } else {
-            const TextureOpInputs alphaInputs = OperationInputs(stage.alphaOp, stage.alphaArgument,
-                                                                stage.alphaBlendAlpha, stage, s, setup, registers,
-                                                                scratch);
-            ApplyTextureOp(stage.alphaOp, alphaInputs, 3, 4, result);
+            RunOperation(stage.alphaOp, stage.alphaReads, stage.alphaSelects, stage.alphaArgument,
+                         stage.alphaBlendAlpha, stage, s, setup, registers, 3, 4, result);
         }
-        (stage.resultToTemp ? temp : current) = result;
+        if (stage.resultToTemp) {
+            temp = result;
+        } else {
+            registers.current = &result;
+            next ^= 1;
+        }
     }
-    color = current;
+    color = *registers.current;
 }
 
 void AddSpecularColor(const StageColors& specular, StageColors& color) {

@@ -98,6 +98,19 @@ bool EndsCascade(const std::array<DWORD, kTextureStageStateCount>& s, bool textu
     return !textureBound && arg1IsTexture && colorOp != D3DTOP_SELECTARG2;
 }
 
+uint8_t ArgumentsRead(D3DTEXTUREOP op) {
+    uint8_t reads = 0;
+    for (unsigned a = 0; a < 3; ++a)
+        if (TextureOpReadsArgument(op, a)) reads |= uint8_t(1u << a);
+    return reads;
+}
+
+int8_t PlainSelection(D3DTEXTUREOP op, const StageArgument (&arguments)[3]) {
+    const int index = op == D3DTOP_SELECTARG1 ? 1 : op == D3DTOP_SELECTARG2 ? 2 : -1;
+    if (index < 0 || arguments[index].complement || arguments[index].alphaReplicate) return -1;
+    return int8_t(index);
+}
+
 }  // namespace
 
 TextureStageSetup BuildTextureStageSetup(const TextureStageStateValues& stageStates, D3DCOLOR textureFactor,
@@ -184,9 +197,17 @@ TextureStageSetup BuildTextureStageSetup(const TextureStageStateValues& stageSta
             if (nextBound) setup.textureReadMask |= 1u << (s + 1);
         }
 
+        stage.colorReads = ArgumentsRead(stage.colorOp);
+        stage.alphaReads = ArgumentsRead(stage.alphaOp);
+        stage.colorSelects = PlainSelection(stage.colorOp, stage.colorArgument);
+        stage.alphaSelects = PlainSelection(stage.alphaOp, stage.alphaArgument);
+
         stage.resultToTemp = (states[D3DTSS_RESULTARG] & D3DTA_SELECTMASK) == D3DTA_TEMP;
         setup.usesTemp |= stage.resultToTemp;
     }
+    const TextureStage& first = setup.stages[0];
+    setup.singleSelection = count == 1 && !first.bump && first.colorSelects >= 0 && first.alphaSelects >= 0 &&
+                            !first.resultToTemp;
     return setup;
 }
 

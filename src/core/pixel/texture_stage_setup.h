@@ -94,6 +94,13 @@ struct TextureStage {
     bool perturbedByPreviousStage = false;
     // PREMODULATE reads the next stage's texel (textureReadMask has it).
     bool readsNextTexture = false;
+    // Bit a: colorOp / alphaOp reads Arg a (TextureOpReadsArgument), resolved
+    // once per draw instead of per quad.
+    uint8_t colorReads = 0, alphaReads = 0;
+    // colorOp / alphaOp is SELECTARG1 or SELECTARG2 of an argument without
+    // modifiers: the index of that argument (1 or 2), else -1. The cascade
+    // then copies the saturated source channels, as ApplyTextureOp would.
+    int8_t colorSelects = -1, alphaSelects = -1;
 };
 
 struct TextureStageSetup {
@@ -108,6 +115,10 @@ struct TextureStageSetup {
     bool readsSpecular = false;  // some argument reads D3DTA_SPECULAR
     bool usesTemp = false;       // some stage reads or writes D3DTA_TEMP
     StageColors textureFactor{};  // D3DRS_TEXTUREFACTOR in every pixel (BLENDFACTORALPHA's weight)
+    // One stage whose color and alpha operations both select an unmodified
+    // argument (colorSelects, alphaSelects) into CURRENT: the output is those
+    // arguments' channels, saturated, which the cascade copies directly.
+    bool singleSelection = false;
 };
 
 // stageStates: the device's D3DTSS_* values (TextureStageState::stages);

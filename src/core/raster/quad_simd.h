@@ -39,4 +39,20 @@ inline void SaturateFour(const float* in, float* out) {
 #endif
 }
 
+// out[i] = std::clamp(in[i], 0.0f, 1.0f), bit for bit: v < 0 ? 0 : (1 < v ?
+// 1 : v), so NaN stays NaN and -0 stays -0 (unlike SaturateFour).
+// MAXPS(a, b) is a > b ? a : b and MINPS(a, b) a < b ? a : b, so with the
+// constant as the first operand they are exactly those two selects.
+inline void ClampUnitFour(const float* in, float* out) {
+#if defined(__SSE2__)
+    const __m128 x = _mm_loadu_ps(in);
+    _mm_storeu_ps(out, _mm_min_ps(_mm_set1_ps(1.0f), _mm_max_ps(_mm_setzero_ps(), x)));
+#else
+    for (unsigned i = 0; i < 4; ++i) {
+        const float x = 0.0f > in[i] ? 0.0f : in[i];
+        out[i] = 1.0f < x ? 1.0f : x;
+    }
+#endif
+}
+
 }  // namespace soft9
