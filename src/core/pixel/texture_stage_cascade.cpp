@@ -125,8 +125,12 @@ void RunTextureStageCascade(const TextureStageSetup& setup, const TextureStageQu
 
     if (setup.singleSelection) {
         const TextureStage& stage = setup.stages[0];
-        SelectChannels(*SourceColors(stage.colorArgument[stage.colorSelects], 0, registers), 0, 3, color);
-        SelectChannels(*SourceColors(stage.alphaArgument[stage.alphaSelects], 0, registers), 3, 4, color);
+        const StageColors& rgb = *SourceColors(stage.colorArgument[stage.colorSelects], 0, registers);
+        const StageColors& alpha = *SourceColors(stage.alphaArgument[stage.alphaSelects], 0, registers);
+        ClampUnitFour(rgb.r, color.r);
+        ClampUnitFour(rgb.g, color.g);
+        ClampUnitFour(rgb.b, color.b);
+        ClampUnitFour(alpha.a, color.a);
         return;
     }
 
