@@ -161,7 +161,7 @@ void InterpolateQuad(const TriangleInterpolants& planes, int32_t quadX, int32_t 
     const Quad4 pixelY{{dy, dy, dy + 1.0f, dy + 1.0f}};
     const Lanes x = LoadLanes(pixelX), y = LoadLanes(pixelY);
     EvaluateInto(planes.z, x, y, out->z);
-    EvaluateInto(planes.rhw, x, y, out->rhw);
+    if (planes.readsRhw) EvaluateInto(planes.rhw, x, y, out->rhw);
     if (planes.unitWeight) {
         // q = 1 exactly (TriangleInterpolants::unitWeight): v * q is v.
         const unsigned perspectiveCount = planes.perspectiveCount;

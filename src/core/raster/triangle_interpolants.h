@@ -61,6 +61,10 @@ struct TriangleInterpolants {
     // (v * q) / q is v * 1 = v bit for bit. InterpolateQuad then skips the
     // division and the products.
     bool unitWeight;
+    // Whether InterpolateQuad evaluates QuadInterpolants::rhw: only the
+    // merger reads it (eye w for table fog from w and the w-buffer, see
+    // MergerReadsEyeW); when false rhw is left unset.
+    bool readsRhw = true;
     // Planes of v * q, one per interpolated component, and the constant
     // (flat) components; `...Component` names each one's slot * 4 + component.
     unsigned perspectiveCount = 0, constantCount = 0;

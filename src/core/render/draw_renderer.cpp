@@ -88,6 +88,7 @@ std::vector<PreparedTriangle> PrepareTriangles(const ScreenPrimitives& primitive
     std::vector<PreparedTriangle> prepared;
     prepared.reserve(primitives.primitives.size());
     const bool wrap = setup.wrap.Any();
+    const bool readsRhw = MergerReadsEyeW(setup);
     for (const ScreenPrimitive& p : primitives.primitives) {
         ScreenVertex wrapped[3];
         const ScreenVertex* corners[3] = {&primitives.vertices[p.vertex[0]], &primitives.vertices[p.vertex[1]],
@@ -110,6 +111,7 @@ std::vector<PreparedTriangle> PrepareTriangles(const ScreenPrimitives& primitive
         }
         SetupTriangleInterpolants(t.edges, v0, v1, v2, primitives.vertices[p.provoking], setup.layout,
                                   &t.interpolants);
+        t.interpolants.readsRhw = readsRhw;
         const float slope = std::max(std::fabs(t.interpolants.z.ddx), std::fabs(t.interpolants.z.ddy));
         t.merge.depthOffset = DepthBiasOffset(setup.merger.depthStencil, slope);
         t.merge.counterClockwise = !t.edges.clockwise;

@@ -46,14 +46,6 @@ void SampleStage(const StageSampling& sampling, const QuadInterpolants& quad, un
     }
 }
 
-// The pixel stage for each quad, then merge(q, fragments) for its output.
-// Whether a draw's merger reads eye w (QuadFragments::w or wDepth): table
-// fog from w, or the w-buffer. Two divisions per pixel otherwise saved.
-bool MergerReadsEyeW(const PixelPipelineSetup& setup) {
-    const PixelFogSetup& fog = setup.merger.fog;
-    return setup.merger.compareW || (fog.kind == PixelFogKind::Table && fog.useW);
-}
-
 // The fragments of a quad before the pixel stage's color: position,
 // coverage, depth, w (when readsW; 0 otherwise, never read then) and the
 // fog factor.
@@ -167,6 +159,11 @@ private:
 };
 
 }  // namespace
+
+bool MergerReadsEyeW(const PixelPipelineSetup& setup) {
+    const PixelFogSetup& fog = setup.merger.fog;
+    return setup.merger.compareW || (fog.kind == PixelFogKind::Table && fog.useW);
+}
 
 void ShadeQuads(const PixelPipelineSetup& setup, const MergePrimitive& primitive, const QuadInterpolants* quads,
                 const int32_t* quadX, const int32_t* quadY, const uint32_t* coverage, unsigned count) {

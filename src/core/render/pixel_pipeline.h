@@ -68,6 +68,11 @@ struct PixelPipelineSetup {
 
 // The quads of one primitive: attributes at their pixels, then the whole
 // pipeline. `interpolants` may be shared by many calls (one triangle).
+// Whether a draw's merger reads eye w (QuadFragments::w or wDepth, from the
+// interpolated rhw): table fog from w, or the w-buffer. When not, the two
+// divisions per pixel and the rhw plane are skipped.
+bool MergerReadsEyeW(const PixelPipelineSetup& setup);
+
 void ShadeQuads(const PixelPipelineSetup& setup, const MergePrimitive& primitive, const QuadInterpolants* quads,
                 const int32_t* quadX, const int32_t* quadY, const uint32_t* coverage, unsigned count);
 
