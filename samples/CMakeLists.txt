@@ -46,3 +46,13 @@ target_link_libraries(soft9_sample_window PUBLIC SDL2::SDL2)
 add_executable(sample_meshes meshes/meshes.cpp)
 target_link_libraries(sample_meshes PRIVATE soft9_sample_window soft9x)
 target_compile_options(sample_meshes PRIVATE ${SOFT9_WARNINGS})
+
+# "imgui_demo": Dear ImGui's demo window through its DX9 renderer backend
+# and, with --window, its SDL2 platform backend (both compiled from Debian's
+# libimgui-dev, cmake/imgui.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/imgui.cmake)
+if(SOFT9_IMGUI_FOUND)
+  add_executable(sample_imgui_demo imgui_demo/imgui_demo.cpp ${SOFT9_IMGUI_BACKEND_SOURCE_DIR}/imgui_impl_sdl.cpp)
+  target_link_libraries(sample_imgui_demo PRIVATE soft9_sample_window soft9_imgui_dx9 soft9_imgui)
+  target_compile_options(sample_imgui_demo PRIVATE ${SOFT9_WARNINGS})
+endif()

@@ -6,13 +6,15 @@ set -euo pipefail
 # libsdl2-dev: SDL2's headers, for presenting to SDL windows (SDL2 is loaded
 # at run time by the programs that use it, never linked into libsoft9);
 # libstb-dev: the image decoders of D3DX's texture files; libfreetype-dev
-# and fonts-dejavu-core: ID3DXFont's rasterizer and its fonts.
-build_packages="cmake ninja-build g++ gcc pkg-config libpng-dev zlib1g-dev libsdl2-dev libstb-dev libfreetype-dev fonts-dejavu-core"
+# and fonts-dejavu-core: ID3DXFont's rasterizer and its fonts; libimgui-dev:
+# Dear ImGui and its backends' sources (samples/imgui_demo).
+build_packages="cmake ninja-build g++ gcc pkg-config libpng-dev zlib1g-dev libsdl2-dev libstb-dev libfreetype-dev fonts-dejavu-core libimgui-dev"
 # The tests also need GoogleTest, clang (warning checks of the headers),
 # python3, mingw-w64's headers and compilers (the ABI oracle; the samples
 # built for Windows), and an X server with libX11 for the SDL window test
-# (xvfb, xauth for xvfb-run).
-test_packages="$build_packages libgtest-dev clang python3 valgrind gcc-mingw-w64-x86-64 g++-mingw-w64-x86-64 mingw-w64-x86-64-dev xvfb xauth libx11-dev"
+# (xvfb, xauth for xvfb-run), and Mesa's OSMesa (llvmpipe) for the reference
+# images of the ImGui client test (tests/clients/imgui).
+test_packages="$build_packages libgtest-dev clang python3 valgrind gcc-mingw-w64-x86-64 g++-mingw-w64-x86-64 mingw-w64-x86-64-dev xvfb xauth libx11-dev libosmesa6-dev"
 # The fuzzers (scripts/fuzz.sh): clang and its sanitizer and libFuzzer
 # runtimes (libclang-rt-dev).
 fuzz_packages="$build_packages clang libclang-rt-dev"

@@ -24,6 +24,7 @@ add_subdirectory(abi)
 add_subdirectory(headers)
 add_subdirectory(install)
 add_subdirectory(tools)
+add_subdirectory(clients/imgui)
 
 # The sample programs render headless (as the README's main command runs
 # them) and their key pixels match what each sample draws.

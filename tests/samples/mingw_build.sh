@@ -9,6 +9,8 @@ mkdir -p "$work"
 for dir in "$samples"/*/; do
   name=$(basename "$dir")
   [ "$name" = common ] && continue
+  # imgui_demo links Debian's libimgui.a, which has no Windows build.
+  [ "$name" = imgui_demo ] && continue
   libs="-ld3d9"
   grep -q "d3dx9" "$dir"/*.cpp && libs="$libs -ld3dx9"
   # shellcheck disable=SC2086
