@@ -502,6 +502,27 @@ def check_meshes(pixel):
 
 checks["meshes"] = check_meshes
 
+def check_imgui_demo(pixel):
+    """Dear ImGui's dark style (StyleColorsDark) at its default layout: the
+    demo window (550x680 at (650, 20), focused: it appears last) and the small
+    "soft9" window at (20, 20), over the examples' clear color. ImGui turns a
+    style color c into the byte int(c * 255 + 0.5)."""
+    def style(c):
+        return int(c * 255 + 0.5)
+    background = (114, 140, 153)
+    expect_pixel("imgui_demo", pixel, 5, 5, background)
+    expect_pixel("imgui_demo", pixel, 1270, 790, background)
+    # Title bars: TitleBgActive (0.16, 0.29, 0.48) and TitleBg (0.04, 0.04, 0.04).
+    expect_pixel("imgui_demo", pixel, 1000, 29, (style(0.16), style(0.29), style(0.48)), 1)
+    expect_pixel("imgui_demo", pixel, 250, 29, (style(0.04),) * 3, 1)
+    # WindowBg (0.06, 0.06, 0.06, 0.94) blended (SRCALPHA, INVSRCALPHA) over the background.
+    alpha = style(0.94) / 255
+    expect_pixel("imgui_demo", pixel, 900, 500,
+                 tuple(round(style(0.06) * alpha + b * (1 - alpha)) for b in background), 2)
+
+
+checks["imgui_demo"] = check_imgui_demo
+
 programs, work = sys.argv[1], sys.argv[2]
 os.makedirs(work, exist_ok=True)
 found = sorted(p[len("sample_"):] for p in os.listdir(programs) if p.startswith("sample_"))

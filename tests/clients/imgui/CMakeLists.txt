@@ -15,7 +15,7 @@ if(NOT SOFT9_IMGUI_FOUND OR NOT SOFT9_OSMESA_FOUND)
 endif()
 
 add_executable(imgui_dx9_vs_gl
-  imgui_dx9_vs_gl.cpp demo_script.cpp dx9_run.cpp gl2_run.cpp child_process.cpp image_compare.cpp
+  imgui_dx9_vs_gl.cpp demo_script.cpp dx9_run.cpp dx9_state_snapshot.cpp gl2_run.cpp child_process.cpp image_compare.cpp
   ${SOFT9_IMGUI_BACKEND_SOURCE_DIR}/imgui_impl_opengl2.cpp)
 target_compile_options(imgui_dx9_vs_gl PRIVATE ${SOFT9_WARNINGS})
 target_link_libraries(imgui_dx9_vs_gl PRIVATE soft9_imgui_dx9 soft9_imgui soft9 PkgConfig::SOFT9_OSMESA PNG::PNG)

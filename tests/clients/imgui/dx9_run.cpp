@@ -12,6 +12,7 @@
 
 #include "demo_run.h"
 #include "demo_script.h"
+#include "dx9_state_snapshot.h"
 
 namespace imgui_client {
 namespace {
@@ -121,8 +122,16 @@ RunResult RunDx9OnSoft9(const RunOptions& options) {
         s.device->SetRenderState(D3DRS_SCISSORTESTENABLE, FALSE);
         s.device->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER,
                         D3DCOLOR_RGBA(kClearRed, kClearGreen, kClearBlue, 255), 1.0f, 0);
+        // A scissor rectangle of the application's own, which the backend's
+        // state block must give back with everything else it changes.
+        const RECT applicationScissor = {8, 8, kDisplayWidth / 2, kDisplayHeight / 2};
+        s.device->SetScissorRect(&applicationScissor);
         if (SUCCEEDED(s.device->BeginScene())) {
+            const DeviceStateSnapshot before = TakeDeviceStateSnapshot(s.device);
             ImGui_ImplDX9_RenderDrawData(drawData);
+            const std::string changed = FirstDifference(before, TakeDeviceStateSnapshot(s.device));
+            if (!changed.empty())
+                result.error = "frame " + std::to_string(frame) + ": RenderDrawData did not restore " + changed;
             s.device->EndScene();
         }
         double beforeCapture = NowMs(), afterCapture = beforeCapture;
