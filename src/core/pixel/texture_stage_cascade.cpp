@@ -98,11 +98,19 @@ void SelectChannels(const StageColors& source, unsigned first, unsigned end, Sta
 }
 
 // One operation (the color one on channels 0..2, or the alpha one on 3).
-void RunOperation(D3DTEXTUREOP op, uint8_t reads, int8_t selects, const StageArgument (&arguments)[3],
-                  BlendAlphaSource blendAlpha, const TextureStage& stage, unsigned s, const TextureStageSetup& setup,
-                  const CascadeRegisters& registers, unsigned first, unsigned end, StageColors& result) {
+void RunOperation(D3DTEXTUREOP op, uint8_t reads, int8_t selects, bool modulates,
+                  const StageArgument (&arguments)[3], BlendAlphaSource blendAlpha, const TextureStage& stage,
+                  unsigned s, const TextureStageSetup& setup, const CascadeRegisters& registers, unsigned first,
+                  unsigned end, StageColors& result) {
     if (selects >= 0) {
         SelectChannels(*SourceColors(arguments[selects], s, registers), first, end, result);
+        return;
+    }
+    if (modulates) {
+        // MODULATE of unmodified arguments: ApplyTextureOp's x1 * x2, saturated.
+        const StageColors& x1 = *SourceColors(arguments[1], s, registers);
+        const StageColors& x2 = *SourceColors(arguments[2], s, registers);
+        for (unsigned c = first; c < end; ++c) MultiplyClampUnitFour(x1.Channel(c), x2.Channel(c), result.Channel(c));
         return;
     }
     StageColors scratch[3];
@@ -139,14 +147,14 @@ void RunTextureStageCascade(const TextureStageSetup& setup, const TextureStageQu
         if (stage.bump) continue;  // perturbs the next stage's sampling only
 
         StageColors& result = results[next];
-        RunOperation(stage.colorOp, stage.colorReads, stage.colorSelects, stage.colorArgument, stage.colorBlendAlpha,
-                     stage, s, setup, registers, 0, 3, result);
+        RunOperation(stage.colorOp, stage.colorReads, stage.colorSelects, stage.colorModulates, stage.colorArgument,
+                     stage.colorBlendAlpha, stage, s, setup, registers, 0, 3, result);
         if (stage.colorOp == D3DTOP_DOTPRODUCT3) {
             // "replicate the sum to all color channels, including alpha"
             std::copy(result.r, result.r + kLanes, result.a);
         } else {
-            RunOperation(stage.alphaOp, stage.alphaReads, stage.alphaSelects, stage.alphaArgument,
-                         stage.alphaBlendAlpha, stage, s, setup, registers, 3, 4, result);
+            RunOperation(stage.alphaOp, stage.alphaReads, stage.alphaSelects, stage.alphaModulates,
+                         stage.alphaArgument, stage.alphaBlendAlpha, stage, s, setup, registers, 3, 4, result);
         }
         if (stage.resultToTemp) {
             temp = result;

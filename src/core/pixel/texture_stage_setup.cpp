@@ -111,6 +111,11 @@ int8_t PlainSelection(D3DTEXTUREOP op, const StageArgument (&arguments)[3]) {
     return int8_t(index);
 }
 
+bool PlainModulation(D3DTEXTUREOP op, const StageArgument (&arguments)[3]) {
+    return op == D3DTOP_MODULATE && !arguments[1].complement && !arguments[1].alphaReplicate &&
+           !arguments[2].complement && !arguments[2].alphaReplicate;
+}
+
 }  // namespace
 
 TextureStageSetup BuildTextureStageSetup(const TextureStageStateValues& stageStates, D3DCOLOR textureFactor,
@@ -201,6 +206,8 @@ TextureStageSetup BuildTextureStageSetup(const TextureStageStateValues& stageSta
         stage.alphaReads = ArgumentsRead(stage.alphaOp);
         stage.colorSelects = PlainSelection(stage.colorOp, stage.colorArgument);
         stage.alphaSelects = PlainSelection(stage.alphaOp, stage.alphaArgument);
+        stage.colorModulates = PlainModulation(stage.colorOp, stage.colorArgument);
+        stage.alphaModulates = PlainModulation(stage.alphaOp, stage.alphaArgument);
 
         stage.resultToTemp = (states[D3DTSS_RESULTARG] & D3DTA_SELECTMASK) == D3DTA_TEMP;
         setup.usesTemp |= stage.resultToTemp;

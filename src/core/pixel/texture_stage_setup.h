@@ -101,6 +101,9 @@ struct TextureStage {
     // modifiers: the index of that argument (1 or 2), else -1. The cascade
     // then copies the saturated source channels, as ApplyTextureOp would.
     int8_t colorSelects = -1, alphaSelects = -1;
+    // colorOp / alphaOp is MODULATE of Arg1 and Arg2 without modifiers: the
+    // cascade multiplies the sources' channels directly.
+    bool colorModulates = false, alphaModulates = false;
 };
 
 struct TextureStageSetup {

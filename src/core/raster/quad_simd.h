@@ -55,4 +55,17 @@ inline void ClampUnitFour(const float* in, float* out) {
 #endif
 }
 
+// out[i] = std::clamp(a[i] * b[i], 0.0f, 1.0f), bit for bit (one IEEE
+// single product per lane, then ClampUnitFour's selects).
+inline void MultiplyClampUnitFour(const float* a, const float* b, float* out) {
+#if defined(__SSE2__)
+    const __m128 x = _mm_mul_ps(_mm_loadu_ps(a), _mm_loadu_ps(b));
+    _mm_storeu_ps(out, _mm_min_ps(_mm_set1_ps(1.0f), _mm_max_ps(_mm_setzero_ps(), x)));
+#else
+    float products[4];
+    for (unsigned i = 0; i < 4; ++i) products[i] = a[i] * b[i];
+    ClampUnitFour(products, out);
+#endif
+}
+
 }  // namespace soft9
