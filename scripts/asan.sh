@@ -27,6 +27,14 @@ cmake --build "$build" ${SOFT9_BUILD_JOBS:+-j "$SOFT9_BUILD_JOBS"}
 # E_OUTOFMEMORY (the resource limit tests ask for terabytes on purpose).
 export ASAN_OPTIONS="detect_leaks=1 allocator_may_return_null=1 abort_on_error=0 halt_on_error=1 exitcode=66 detect_stack_use_after_return=1 ${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1 halt_on_error=1 exitcode=67 ${UBSAN_OPTIONS:-}"
-export LSAN_OPTIONS="exitcode=68 ${LSAN_OPTIONS:-}"
+# Leaks kept by system libraries (tests/sanitizers/lsan_suppressions.txt:
+# libdbus, which SDL's video start-up uses).
+export LSAN_OPTIONS="exitcode=68 suppressions=$PWD/tests/sanitizers/lsan_suppressions.txt ${LSAN_OPTIONS:-}"
+# SDL's window surface without its OpenGL-backed framebuffer: on X11 SDL
+# otherwise backs SDL_GetWindowSurface with a GL renderer, and Mesa's driver
+# leaves allocations at exit in libraries SDL unloads (LeakSanitizer can
+# then name neither them nor their caller). soft9's present path is the
+# same either way: SDL_GetWindowSurface, SDL_UpdateWindowSurface.
+export SDL_FRAMEBUFFER_ACCELERATION=0
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" \
   -E 'no_leaks|^install\.|^headers\.|^samples\.build_for_windows' "$@"

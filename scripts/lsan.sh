@@ -16,6 +16,14 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None -DSOFT9_BUILD_TESTS=ON -
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=leak -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=leak > /dev/null
 cmake --build "$build" ${SOFT9_BUILD_JOBS:+-j "$SOFT9_BUILD_JOBS"}
-export LSAN_OPTIONS="exitcode=68 ${LSAN_OPTIONS:-}"
+# Leaks kept by system libraries (tests/sanitizers/lsan_suppressions.txt:
+# libdbus, which SDL's video start-up uses).
+export LSAN_OPTIONS="exitcode=68 suppressions=$PWD/tests/sanitizers/lsan_suppressions.txt ${LSAN_OPTIONS:-}"
+# SDL's window surface without its OpenGL-backed framebuffer: on X11 SDL
+# otherwise backs SDL_GetWindowSurface with a GL renderer, and Mesa's driver
+# leaves allocations at exit in libraries SDL unloads (LeakSanitizer can
+# then name neither them nor their caller). soft9's present path is the
+# same either way: SDL_GetWindowSurface, SDL_UpdateWindowSurface.
+export SDL_FRAMEBUFFER_ACCELERATION=0
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" \
   -E 'no_leaks|^install\.|^headers\.|^samples\.build_for_windows' "$@"
