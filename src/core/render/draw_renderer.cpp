@@ -83,48 +83,76 @@ void ShadeSampleQuads(const PixelPipelineSetup& setup, const PreparedTriangle& t
                           samples, count);
 }
 
-std::vector<PreparedTriangle> PrepareTriangles(const ScreenPrimitives& primitives, const PixelPipelineSetup& setup,
-                                               bool perSample) {
-    std::vector<PreparedTriangle> prepared;
-    prepared.reserve(primitives.primitives.size());
-    const bool wrap = setup.wrap.Any();
-    const bool readsRhw = MergerReadsEyeW(setup);
-    for (const ScreenPrimitive& p : primitives.primitives) {
-        ScreenVertex wrapped[3];
-        const ScreenVertex* corners[3] = {&primitives.vertices[p.vertex[0]], &primitives.vertices[p.vertex[1]],
-                                          &primitives.vertices[p.vertex[2]]};
-        if (wrap) {
-            for (unsigned i = 0; i < 3; ++i) wrapped[i] = *corners[i];
-            ApplyCylindricalWrap(setup.wrap, wrapped, 3);
-            for (unsigned i = 0; i < 3; ++i) corners[i] = &wrapped[i];
-        }
-        const ScreenVertex& v0 = *corners[0];
-        const ScreenVertex& v1 = *corners[1];
-        const ScreenVertex& v2 = *corners[2];
-        PreparedTriangle t;
-        if (perSample) {
-            if (!SetupTriangleEdgesForSamples(v0, v1, v2, &t.edges)) continue;
-            if (!TriangleSamplesMayCoverRect(t.edges, setup.clip)) continue;
-        } else {
-            if (!SetupTriangleEdges(v0, v1, v2, &t.edges)) continue;
-            if (!TriangleMayCoverRect(t.edges, setup.clip)) continue;
-        }
-        SetupTriangleInterpolants(t.edges, v0, v1, v2, primitives.vertices[p.provoking], setup.layout,
-                                  &t.interpolants);
-        t.interpolants.readsRhw = readsRhw;
-        const float slope = std::max(std::fabs(t.interpolants.z.ddx), std::fabs(t.interpolants.z.ddy));
-        t.merge.depthOffset = DepthBiasOffset(setup.merger.depthStencil, slope);
-        t.merge.counterClockwise = !t.edges.clockwise;
-        prepared.push_back(t);
+// Sets up one primitive's edges and planes; false when it covers nothing
+// (degenerate, culled by the fill rules, or outside the clip rectangle).
+bool PrepareTriangle(const ScreenPrimitives& primitives, const ScreenPrimitive& p, const PixelPipelineSetup& setup,
+                     bool perSample, bool readsRhw, PreparedTriangle* t) {
+    ScreenVertex wrapped[3];
+    const ScreenVertex* corners[3] = {&primitives.vertices[p.vertex[0]], &primitives.vertices[p.vertex[1]],
+                                      &primitives.vertices[p.vertex[2]]};
+    if (setup.wrap.Any()) {
+        for (unsigned i = 0; i < 3; ++i) wrapped[i] = *corners[i];
+        ApplyCylindricalWrap(setup.wrap, wrapped, 3);
+        for (unsigned i = 0; i < 3; ++i) corners[i] = &wrapped[i];
     }
-    return prepared;
+    const ScreenVertex& v0 = *corners[0];
+    const ScreenVertex& v1 = *corners[1];
+    const ScreenVertex& v2 = *corners[2];
+    if (perSample) {
+        if (!SetupTriangleEdgesForSamples(v0, v1, v2, &t->edges)) return false;
+        if (!TriangleSamplesMayCoverRect(t->edges, setup.clip)) return false;
+    } else {
+        if (!SetupTriangleEdges(v0, v1, v2, &t->edges)) return false;
+        if (!TriangleMayCoverRect(t->edges, setup.clip)) return false;
+    }
+    SetupTriangleInterpolants(t->edges, v0, v1, v2, primitives.vertices[p.provoking], setup.layout, &t->interpolants);
+    t->interpolants.readsRhw = readsRhw;
+    const float slope = std::max(std::fabs(t->interpolants.z.ddx), std::fabs(t->interpolants.z.ddy));
+    t->merge.depthOffset = DepthBiasOffset(setup.merger.depthStencil, slope);
+    t->merge.counterClockwise = !t->edges.clockwise;
+    return true;
 }
 
-void RenderTriangles(const ScreenPrimitives& primitives, const PixelPipelineSetup& setup) {
-    const TriangleCoverage mode = CoverageOf(setup);
+// A draw's triangles go through the tiles in chunks of this many: set up,
+// binned and rasterized one chunk after the other. A prepared triangle is
+// about 1 KB (its planes), so a chunk stays in the caches where a whole
+// draw of a million triangles would stream a gigabyte through memory. Each
+// tile still draws its triangles in submission order (chunk by chunk), so
+// the image is the same as in one pass.
+constexpr size_t kTriangleChunk = 4096;
+// Triangles per set-up task: the workers prepare a chunk's parts at once.
+constexpr size_t kPreparePart = 512;
+
+// The prepared triangles of the chunk being drawn, kept between draws on
+// the drawing thread (so the buffer is not allocated per draw).
+struct PreparedChunk {
+    std::vector<PreparedTriangle> triangles;
+    std::vector<uint8_t> accepted;  // slot i holds a triangle that may cover pixels
+};
+
+void PrepareChunk(const ScreenPrimitives& primitives, const PixelPipelineSetup& setup, bool perSample, size_t first,
+                  size_t count, PreparedChunk* chunk) {
+    if (chunk->triangles.size() < count) {
+        chunk->triangles.resize(count);
+        chunk->accepted.resize(count);
+    }
+    const bool readsRhw = MergerReadsEyeW(setup);
+    const auto preparePart = [&](unsigned part) {
+        const size_t begin = size_t(part) * kPreparePart;
+        const size_t stop = std::min(count, begin + kPreparePart);
+        for (size_t i = begin; i < stop; ++i) {
+            chunk->accepted[i] = PrepareTriangle(primitives, primitives.primitives[first + i], setup, perSample,
+                                                 readsRhw, &chunk->triangles[i]);
+        }
+    };
+    WorkerPool::Instance().ParallelFor(unsigned((count + kPreparePart - 1) / kPreparePart), preparePart);
+}
+
+// Bins the chunk's first triangleCount slots to tiles and draws the tiles.
+void RenderTriangleChunk(const PixelPipelineSetup& setup, TriangleCoverage mode, const PreparedChunk& chunk,
+                         size_t triangleCount) {
     const bool perSample = mode == TriangleCoverage::kSamples;
-    const std::vector<PreparedTriangle> triangles = PrepareTriangles(primitives, setup, perSample);
-    if (triangles.empty()) return;
+    const std::vector<PreparedTriangle>& triangles = chunk.triangles;
     // Tiles over the clip rectangle, aligned to the tile grid of the target
     // (so a tile's origin is even).
     const RasterRect& clip = setup.clip;
@@ -139,7 +167,8 @@ void RenderTriangles(const ScreenPrimitives& primitives, const PixelPipelineSetu
     };
     // Bin: each tile's triangles in submission order.
     std::vector<std::vector<uint32_t>> bins(size_t(columns) * rows);
-    for (uint32_t i = 0; i < triangles.size(); ++i) {
+    for (uint32_t i = 0; i < triangleCount; ++i) {
+        if (!chunk.accepted[i]) continue;
         const RasterRect area = Intersect(triangles[i].edges.bounds, clip);
         if (area.Empty()) continue;
         const unsigned c0 = unsigned((area.x0 - tileX0) / kRenderTileSize);
@@ -193,8 +222,9 @@ void RenderTriangles(const ScreenPrimitives& primitives, const PixelPipelineSetu
     // UI's quads) are cheaper on the calling thread. The order inside each
     // tile is the same either way, so the image does not change.
     uint64_t area = 0;
-    for (const PreparedTriangle& triangle : triangles) {
-        const RasterRect box = Intersect(triangle.edges.bounds, clip);
+    for (uint32_t i = 0; i < triangleCount; ++i) {
+        if (!chunk.accepted[i]) continue;
+        const RasterRect box = Intersect(triangles[i].edges.bounds, clip);
         if (!box.Empty()) area += uint64_t(box.x1 - box.x0) * uint64_t(box.y1 - box.y0);
     }
     constexpr uint64_t kParallelArea = 16384;  // pixels of bounding boxes
@@ -202,6 +232,18 @@ void RenderTriangles(const ScreenPrimitives& primitives, const PixelPipelineSetu
         for (unsigned index = 0; index < busy.size(); ++index) drawTile(index);
     } else {
         WorkerPool::Instance().ParallelFor(unsigned(busy.size()), drawTile);
+    }
+}
+
+void RenderTriangles(const ScreenPrimitives& primitives, const PixelPipelineSetup& setup) {
+    const TriangleCoverage mode = CoverageOf(setup);
+    const bool perSample = mode == TriangleCoverage::kSamples;
+    thread_local PreparedChunk chunk;
+    const size_t total = primitives.primitives.size();
+    for (size_t first = 0; first < total; first += kTriangleChunk) {
+        const size_t count = std::min(kTriangleChunk, total - first);
+        PrepareChunk(primitives, setup, perSample, first, count, &chunk);
+        RenderTriangleChunk(setup, mode, chunk, count);
     }
 }
 
