@@ -15,6 +15,22 @@ UNITS = {"fill_blend": "Mpixels/s", "fill_texture": "Mpixels/s", "geometry_lit":
 # it (opaque, no depth; its two textures, 341 KiB and 43 KiB with their
 # mip levels, are assumed to stay in the caches and are not counted).
 BYTES_PER_PIXEL = {"fill_blend": 8, "fill_texture": 4}
+# A per-pixel instruction bound of the fill scenes: the fewest instructions
+# a four-lane SSE2 pixel path needs, counted for one 2x2 quad and divided by
+# its four pixels:
+# fill_blend: colour planes stepped along the row (4 adds), the blend's
+# 1 - As and 3 x (2 multiplies + add), the target's load and unpack (4
+# channels x shift, and, convert, scale), pack and store (4 x scale, round,
+# convert, shift, or): about 48 per quad, 12 per pixel. fill_texture: per
+# stage, the quad's LOD (~10), per mip level the address arithmetic (~16),
+# 16 texel loads and their assembly (~32), unpacking 4 taps x 4 channels
+# (~32) and three lerps per channel (~24), then the mip blend (8): ~224 per
+# quad and stage; two stages, MODULATE, the diffuse planes and the store:
+# ~480 per quad, 120 per pixel.
+BOUND_INSTRUCTIONS_PER_PIXEL = {"fill_blend": 12, "fill_texture": 120}
+# The bound's rate: every core issuing its peak of 4 instructions a cycle
+# at the clock /proc/cpuinfo reports.
+PEAK_INSTRUCTIONS_PER_CYCLE = 4
 CONFIGS = [("soft9_1", "soft9 (1 thread)"), ("soft9_2", "soft9 (2 threads)"), ("peer", "peer (Wine + llvmpipe)")]
 
 samples = {}
@@ -51,7 +67,13 @@ best = max(stream) if stream else None
 
 print(f"Run of {date} on {cores} cores, {cpu}; medians of {runs} runs per cell,")
 print(f"soft9 and the peer alternating. Peer: Wine {wine} (wine64, WineD3D) on Mesa {mesa} llvmpipe")
-print("(LP_NUM_THREADS=2) under Xvfb. Other jobs shared the CPU during the run, so the numbers are noisy.")
+load = ""
+try:
+    load = open(f"{results}/load_before.txt").read().split()[0]
+except (OSError, IndexError):
+    pass
+print("(LP_NUM_THREADS=2) under Xvfb." + (f" Load average when the run began: {load} (2 cores: above ~0.5 means "
+      "other jobs shared the CPU and the numbers are noisy)." if load else ""))
 print("FAIL: a run failed its image check (or gave no result).")
 print()
 print("| scene | unit | " + " | ".join(title for _, title in CONFIGS) +
@@ -80,6 +102,29 @@ if best:
     print("Bytes per pixel: fill_blend reads and writes the 32-bit colour (8); fill_texture writes it (4);")
     print("texture reads are left out (both textures fit in the caches).")
 print()
+mhz = None
+try:
+    match = re.search(r"^cpu MHz\s*:\s*([0-9.]+)", open("/proc/cpuinfo").read(), re.M)
+    mhz = float(match.group(1)) if match else None
+except OSError:
+    pass
+if mhz:
+    print(f"Instruction bound: {PEAK_INSTRUCTIONS_PER_CYCLE} instructions per cycle at {mhz:.0f} MHz on every "
+          f"thread the configuration uses (1 or 2; the peer's llvmpipe uses 2), divided by the scene's bound in "
+          f"instructions per pixel (bench/report.py explains the counts); the table gives the fraction of that "
+          f"rate reached.")
+    print()
+    print("| fill scene | bound, instructions/pixel | " + " | ".join(title for _, title in CONFIGS) + " |")
+    print("|---|---:|" + "---:|" * len(CONFIGS))
+    threads = {"soft9_1": 1, "soft9_2": 2, "peer": 2}
+    for scene, instructions in BOUND_INSTRUCTIONS_PER_PIXEL.items():
+        cells = []
+        for config, _ in CONFIGS:
+            value = median(scene, config)
+            bound = threads[config] * mhz * PEAK_INSTRUCTIONS_PER_CYCLE / instructions  # Mpixels/s
+            cells.append("-" if value is None else f"{100 * value / bound:.2f} %")
+        print(f"| {scene} | {instructions} | " + " | ".join(cells) + " |")
+    print()
 print("Every run (value, check):")
 print()
 for scene in SCENES:
