@@ -166,6 +166,16 @@ void RunTextureStageCascade(const TextureStageSetup& setup, const TextureStageQu
     color = *registers.current;
 }
 
+const StageColors* SelectedStageSource(const TextureStageSetup& setup, const TextureStageQuadInputs& inputs,
+                                       bool alpha) {
+    // TEMP is (0, 0, 0, 0) before any stage writes it; CURRENT is diffuse at stage 0.
+    static const StageColors zero = BroadcastStageColor(0.0f, 0.0f, 0.0f, 0.0f);
+    const CascadeRegisters registers{inputs, inputs.diffuse, &zero};
+    const TextureStage& stage = setup.stages[0];
+    return alpha ? SourceColors(stage.alphaArgument[stage.alphaSelects], 0, registers)
+                 : SourceColors(stage.colorArgument[stage.colorSelects], 0, registers);
+}
+
 void AddSpecularColor(const StageColors& specular, StageColors& color) {
     for (unsigned c = 0; c < 3; ++c) {
         const float* add = specular.Channel(c);

@@ -37,6 +37,15 @@ struct TextureStageQuadInputs {
 void RunTextureStageCascade(const TextureStageSetup& setup, const TextureStageQuadInputs& inputs,
                             StageColors& color);
 
+// For a setup whose cascade is one plain selection (singleSelection): the
+// colors its color operation (alpha false) or alpha operation (alpha true)
+// selects, among `inputs` and the setup's constants. Their r, g, b
+// (respectively a) saturated are the cascade's output, so a pipeline can
+// resolve the two sources once per batch of quads whose inputs stay at the
+// same addresses.
+const StageColors* SelectedStageSource(const TextureStageSetup& setup, const TextureStageQuadInputs& inputs,
+                                       bool alpha);
+
 // D3DRS_SPECULARENABLE: color.rgb += specular.rgb, saturated; alpha stays.
 void AddSpecularColor(const StageColors& specular, StageColors& color);
 

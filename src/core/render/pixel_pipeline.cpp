@@ -105,16 +105,24 @@ void ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primi
     const bool needsSpecular = stages.readsSpecular || setup.specularEnable;
     const bool readsFog = (setup.layout.activeVaryings >> kVaryingFog) & 1u;
     const bool readsW = MergerReadsEyeW(setup);
+    // The cascade's inputs, at the same addresses for every quad.
+    StageColors diffuse, specular, color;
+    StageColors texels[kTextureStageCount];
+    TextureStageQuadInputs inputs;
+    inputs.diffuse = &diffuse;
+    inputs.specular = &specular;
+    for (unsigned mask = stages.textureReadMask; mask != 0; mask &= mask - 1)
+        inputs.texture[__builtin_ctz(mask)] = &texels[__builtin_ctz(mask)];
+    // A one-stage selection without the specular add: the selected colors
+    // saturated straight into the fragments (what the cascade would return).
+    const bool plainSelection = stages.singleSelection && !setup.specularEnable;
+    const StageColors* selectedColor = plainSelection ? SelectedStageSource(stages, inputs, false) : nullptr;
+    const StageColors* selectedAlpha = plainSelection ? SelectedStageSource(stages, inputs, true) : nullptr;
     for (unsigned q = 0; q < count; ++q) {
         const QuadInterpolants& quad = quads[q];
-        StageColors diffuse, specular, color;
         ColorsFromVarying(quad, kVaryingDiffuse, &diffuse);
         if (needsSpecular) ColorsFromVarying(quad, kVaryingSpecular, &specular);
 
-        StageColors texels[kTextureStageCount];
-        TextureStageQuadInputs inputs;
-        inputs.diffuse = &diffuse;
-        inputs.specular = &specular;
         // The stages that sample, in increasing order (one step per set bit).
         for (unsigned mask = stages.textureReadMask; mask != 0; mask &= mask - 1) {
             const unsigned s = unsigned(__builtin_ctz(mask));
@@ -122,18 +130,25 @@ void ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primi
             SampleStage(setup.sampling[s], quad, s, perturbed ? &texels[s - 1] : nullptr,
                         perturbed ? &stages.stages[s - 1].bumpEnvironment : nullptr, &texels[s]);
             if (perturbed) ApplyBumpLuminance(stages.stages[s - 1].bumpEnvironment, texels[s - 1], texels[s]);
-            inputs.texture[s] = &texels[s];
         }
-        RunTextureStageCascade(stages, inputs, color);
-        if (setup.specularEnable) AddSpecularColor(specular, color);
 
         QuadFragments fragments;
         StartFragments(setup, quad, quadX[q], quadY[q], coverage[q], readsFog, readsW, &fragments);
-        for (unsigned i = 0; i < 4; ++i) {
-            fragments.color[0].r[i] = color.r[i];
-            fragments.color[0].g[i] = color.g[i];
-            fragments.color[0].b[i] = color.b[i];
-            fragments.color[0].a[i] = color.a[i];
+        QuadColor& out = fragments.color[0];
+        if (plainSelection) {
+            ClampUnitFour(selectedColor->r, out.r);
+            ClampUnitFour(selectedColor->g, out.g);
+            ClampUnitFour(selectedColor->b, out.b);
+            ClampUnitFour(selectedAlpha->a, out.a);
+        } else {
+            RunTextureStageCascade(stages, inputs, color);
+            if (setup.specularEnable) AddSpecularColor(specular, color);
+            for (unsigned i = 0; i < 4; ++i) {
+                out.r[i] = color.r[i];
+                out.g[i] = color.g[i];
+                out.b[i] = color.b[i];
+                out.a[i] = color.a[i];
+            }
         }
         // Fixed function writes the same color to every render target.
         for (unsigned t = 1; t < setup.merger.targetCount; ++t) fragments.color[t] = fragments.color[0];
