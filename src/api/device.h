@@ -367,8 +367,9 @@ private:
     void RunDraw(const DrawRequest& request);
     void BindStreamView(unsigned stream, std::shared_ptr<BufferStorage>* keep, VertexStreamView* view) const;
     void UnbindStreamZero();
-    // The pixel pipeline's setup for a draw now (nullptr: nothing to draw).
-    std::unique_ptr<struct PixelPipelineSetup> BuildPixelSetup();
+    // The pixel pipeline's setup for a draw now (nullptr: nothing to draw),
+    // built into pixelSetup_ (valid until the next build).
+    struct PixelPipelineSetup* BuildPixelSetup();
     const PALETTEENTRY* CurrentPaletteEntries() const;
     void ProcessBoundVertices(const InputLayout& layout, const ShaderVertexSetup* shader,
                               const struct FfVertexSetup& setup, UINT start, UINT count,
@@ -410,6 +411,7 @@ private:
     float bumpEnvironment_[8][6] = {};  // per draw: ShaderConstants::bumpEnvironment
     unsigned occlusionQueriesBuilding_ = 0;
     std::atomic<uint64_t> occlusionSamples_{0};
+    std::shared_ptr<struct PixelPipelineSetup> pixelSetup_;  // reused by every draw (pixel_state.h)
     bool inScene_ = false;
     DrawObserver drawObserver_;
     BOOL softwareVertexProcessing_ = FALSE;

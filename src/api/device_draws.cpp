@@ -29,6 +29,8 @@
 #include "core/geometry/screen_primitives.h"
 #include "core/geometry/vertex_pipeline.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 
@@ -65,6 +67,30 @@ std::vector<int64_t> IndexedVertices(const uint8_t* indices, size_t available, b
         sequence[i] = base + int64_t(index);
     }
     return sequence;
+}
+
+// What a draw works in, kept per thread and reused by the next draw on it
+// (a draw never runs inside another on the same thread), so that a small
+// draw allocates next to nothing. A large draw's storage is given back
+// after it rather than held for good.
+struct DrawScratch {
+    std::vector<AssembledPrimitive> primitives, drawn;
+    DrawVertices vertices;
+    ScreenPrimitives screen;
+    ScreenVertexCache screenCache;
+
+    void ReleaseIfLarge() {
+        constexpr size_t kKeptVertices = 4096;
+        if (vertices.processed.capacity() <= kKeptVertices && primitives.capacity() <= kKeptVertices &&
+            screen.vertices.capacity() <= 3 * kKeptVertices)
+            return;
+        *this = DrawScratch{};
+    }
+};
+
+DrawScratch& ThreadDrawScratch() {
+    thread_local DrawScratch scratch;
+    return scratch;
 }
 
 }  // namespace
@@ -129,31 +155,58 @@ void Device::RunDraw(const DrawRequest& request) {
         }
     }
 
-    std::vector<AssembledPrimitive> primitives;
+    DrawScratch& scratch = ThreadDrawScratch();
+    std::vector<AssembledPrimitive>& primitives = scratch.primitives;
     AssemblePrimitives(request.type, request.primitiveCount, &primitives);
     const PrimitiveClass primitiveClass = ClassOf(request.type);
 
-    const std::unique_ptr<PixelPipelineSetup> pixels = BuildPixelSetup();
+    const PixelPipelineSetup* const pixels = BuildPixelSetup();
+    // Texture coordinates no pixel stage reads change no pixel: fixed
+    // function computes only the sets up to the last one read. (The draw
+    // observer of the tests sees every set.)
+    if (pixels && !drawObserver_) {
+        const uint32_t texCoordSlots = (pixels->layout.activeVaryings >> kVaryingTexCoord0) & 0xffu;
+        const unsigned setsRead = texCoordSlots ? 32u - unsigned(__builtin_clz(texCoordSlots)) : 0u;
+        setup.stageCount = std::min(setup.stageCount, setsRead);
+    }
 
     const unsigned corners = primitiveClass == PrimitiveClass::kTriangle ? 3 : primitiveClass == PrimitiveClass::kLine ? 2 : 1;
-    DrawVertices vertices;
-    ScreenPrimitives screen;
-    std::vector<AssembledPrimitive> drawn;
+    DrawVertices& vertices = scratch.vertices;
+    ScreenPrimitives& screen = scratch.screen;
+    ScreenVertexCache& screenCache = scratch.screenCache;
+    // Large draws go to the screen and the pixels in parts of this many
+    // primitives, so that their screen vertices and set-up triangles stay a
+    // few MB instead of growing with the draw (a 1M-triangle draw would
+    // hold about 2 GB at once). Each part is drawn whole before the next,
+    // so every pixel still sees the primitives in submission order and the
+    // image is the same. The draw observer (tests) sees the draw in one piece.
+    const size_t partSize = drawObserver_ ? SIZE_MAX : size_t(8192);
     const uint32_t instances = request.instances > 0 ? request.instances : 1;
     for (uint32_t instance = 0; instance < instances; ++instance) {
         source.instance = instance;
         ProcessDrawVertices(source, setup, request.sequence, &vertices);
-        drawn = primitives;
-        DropPrimitivesWithInvalidVertices(vertices, &drawn, corners);
+        // Usually every vertex is valid and the assembled list is drawn as is.
+        const std::vector<AssembledPrimitive>* list = &primitives;
+        if (std::find(vertices.valid.begin(), vertices.valid.end(), uint8_t(0)) != vertices.valid.end()) {
+            scratch.drawn = primitives;
+            DropPrimitivesWithInvalidVertices(vertices, &scratch.drawn, corners);
+            list = &scratch.drawn;
+        }
+        const std::vector<AssembledPrimitive>& drawn = *list;
         if (!setup.pretransformed)
             AccumulateClipStatus(vertices, settings, &fixedFunction_.clipStatus.ClipUnion,
                                  &fixedFunction_.clipStatus.ClipIntersection);
-        BuildScreenPrimitives(vertices.processed.data(), vertices.order.data(), drawn, primitiveClass, settings,
-                              &screen);
-        if (drawObserver_) drawObserver_(screen);
-        if (pixels) RenderScreenPrimitives(screen, *pixels);
+        screenCache.Reset();
+        for (size_t first = 0; first == 0 || first < drawn.size(); first += partSize) {  // once when empty
+            const size_t count = std::min(partSize, drawn.size() - first);
+            BuildScreenPrimitives(vertices.processed.data(), vertices.processed.size(), vertices.order.data(),
+                                  drawn.data() + first, count, primitiveClass, settings, &screen, &screenCache);
+            if (drawObserver_) drawObserver_(screen);
+            if (pixels) RenderScreenPrimitives(screen, *pixels);
+        }
     }
     if (pixels) MarkRenderTargetTexturesStale();
+    scratch.ReleaseIfLarge();
 }
 
 HRESULT STDMETHODCALLTYPE Device::DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType, UINT StartVertex,
@@ -268,7 +321,7 @@ const PALETTEENTRY* Device::CurrentPaletteEntries() const {
     return found != palettes_.end() ? found->second.data() : kUnsetPalette.data();
 }
 
-std::unique_ptr<PixelPipelineSetup> Device::BuildPixelSetup() {
+PixelPipelineSetup* Device::BuildPixelSetup() {
     Surface* targets[kMaxRenderTargets];
     for (unsigned i = 0; i < kMaxRenderTargets; ++i) targets[i] = renderTargets_[i].Get();
     TextureBase* textures[TextureStageState::kSamplerSlots];
@@ -282,7 +335,7 @@ std::unique_ptr<PixelPipelineSetup> Device::BuildPixelSetup() {
         state.pixelShader = shaders_.pixelShader->Program().get();
         state.pixelConstants = PixelShaderConstants();
     }
-    std::unique_ptr<PixelPipelineSetup> setup = BuildPixelPipelineSetup(state);
+    PixelPipelineSetup* const setup = BuildPixelPipelineSetup(state, &pixelSetup_);
     if (setup && occlusionQueriesBuilding_ > 0) setup->occlusionSamples = &occlusionSamples_;
     return setup;
 }

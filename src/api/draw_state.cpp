@@ -77,10 +77,14 @@ void BuildFfVertexSetup(const DrawStateView& state, const VertexDeclaration& dec
     const DWORD* rs = state.renderStates;
     const FixedFunctionState& ff = state.fixedFunction;
 
-    const bool indicesAreNormalized = setup->blend.indicesAreNormalized;
-    setup->blend = BuildVertexBlendSetup(rs[D3DRS_VERTEXBLEND], rs[D3DRS_INDEXEDVERTEXBLENDENABLE] != FALSE,
-                                         RenderStateFloat(rs[D3DRS_TWEENFACTOR]), ff.world.data(), ff.view);
-    setup->blend.indicesAreNormalized = indicesAreNormalized;
+    // Pre-transformed vertices are not transformed: no matrices to
+    // multiply and invert (the inverse is per draw and matrix).
+    if (!setup->pretransformed) {
+        const bool indicesAreNormalized = setup->blend.indicesAreNormalized;
+        setup->blend = BuildVertexBlendSetup(rs[D3DRS_VERTEXBLEND], rs[D3DRS_INDEXEDVERTEXBLENDENABLE] != FALSE,
+                                             RenderStateFloat(rs[D3DRS_TWEENFACTOR]), ff.world.data(), ff.view);
+        setup->blend.indicesAreNormalized = indicesAreNormalized;
+    }
     setup->projection = ff.projection;
     setup->normalizeNormals = rs[D3DRS_NORMALIZENORMALS] != FALSE;
 

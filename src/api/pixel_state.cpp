@@ -50,6 +50,49 @@ RasterRect ClipRectangle(const PixelStateView& state, const Surface& target) {
     return clip;
 }
 
+// A value-initialized setup: the defaults a reused one is reset to.
+const PixelPipelineSetup& PristineSetup() {
+    static const PixelPipelineSetup* const pristine = new PixelPipelineSetup();
+    return *pristine;
+}
+
+// Every member of PixelPipelineSetup is listed here: a member added to it
+// must be reset too, or a value one draw set would leak into the next. The
+// size check below fails to compile when the struct changes, as a reminder.
+#if defined(__x86_64__) && defined(__linux__)
+static_assert(sizeof(PixelPipelineSetup) == 100472,
+              "PixelPipelineSetup changed: update ResetForReuse (pixel_state.cpp) and this size");
+#endif
+
+// Makes a setup a previous build filled equal to a new one. That build
+// wrote sampling[s] only for stages in its textureReadMask and
+// shaderSampling[s] only where it set shader.samplers[s], so only those are
+// reset (each 4 KB); every other member is small.
+void ResetForReuse(PixelPipelineSetup* setup) {
+    const PixelPipelineSetup& pristine = PristineSetup();
+    for (unsigned mask = setup->stages.textureReadMask; mask != 0; mask &= mask - 1) {
+        const unsigned s = unsigned(__builtin_ctz(mask));
+        if (s < kTextureStageCount) setup->sampling[s] = pristine.sampling[s];
+    }
+    for (unsigned s = 0; s < 16; ++s) {
+        if (setup->shader.samplers[s]) setup->shaderSampling[s] = pristine.shaderSampling[s];
+    }
+    setup->layout = pristine.layout;
+    setup->stages = pristine.stages;
+    setup->specularEnable = pristine.specularEnable;
+    setup->merger = pristine.merger;
+    setup->farW = pristine.farW;
+    setup->clip = pristine.clip;
+    setup->lastPixel = pristine.lastPixel;
+    setup->fillMode = pristine.fillMode;
+    setup->antialiasedLines = pristine.antialiasedLines;
+    setup->pointSprites = pristine.pointSprites;
+    setup->wrap = pristine.wrap;
+    setup->multisample = pristine.multisample;
+    setup->shader = pristine.shader;
+    setup->occlusionSamples = pristine.occlusionSamples;
+}
+
 }  // namespace
 
 void BuildSlotSampling(const PixelStateView& state, unsigned slot, StageSampling* sampling) {
@@ -62,7 +105,7 @@ void BuildSlotSampling(const PixelStateView& state, unsigned slot, StageSampling
     BuildSamplerSetup(sampling->texture, samplerStates, &sampling->sampler);
 }
 
-std::unique_ptr<PixelPipelineSetup> BuildPixelPipelineSetup(const PixelStateView& state) {
+PixelPipelineSetup* BuildPixelPipelineSetup(const PixelStateView& state, std::shared_ptr<PixelPipelineSetup>* store) {
     const DWORD* rs = state.renderStates;
     // ps_3_0 does its own fog: fixed-function fog is not applied after it
     // (ps_3_0 has no fog input to blend by, and vs_3_0 no oFog). The render
@@ -75,7 +118,12 @@ std::unique_ptr<PixelPipelineSetup> BuildPixelPipelineSetup(const PixelStateView
     }
     Surface* target0 = state.renderTargets[0];
     if (!target0) return nullptr;
-    auto setup = std::make_unique<PixelPipelineSetup>();
+    if (*store) {
+        ResetForReuse(store->get());
+    } else {
+        *store = std::make_shared<PixelPipelineSetup>();
+    }
+    PixelPipelineSetup* const setup = store->get();
     setup->clip = ClipRectangle(state, *target0);
     if (setup->clip.Empty()) return nullptr;
 

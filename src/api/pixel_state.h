@@ -37,7 +37,12 @@ void BuildSlotSampling(const PixelStateView& state, unsigned slot, StageSampling
 
 // The setup, or nullptr when nothing can be drawn (a render target format
 // soft9 cannot write, an empty clip rectangle). The setup holds the texture
-// views its samplers point into, so it is built in place and not copied.
-std::unique_ptr<PixelPipelineSetup> BuildPixelPipelineSetup(const PixelStateView& state);
+// views its samplers point into, so it is built in place and not copied:
+// into *store, which is allocated on first use and reused by every later
+// build. A new setup is about 100 KB to zero (24 StageSamplings), more than
+// a small draw's pixels cost; a reused one is reset member by member, its
+// StageSamplings only where the previous build wrote them, so it ends up
+// equal to a fresh one built from the same state.
+PixelPipelineSetup* BuildPixelPipelineSetup(const PixelStateView& state, std::shared_ptr<PixelPipelineSetup>* store);
 
 }  // namespace soft9

@@ -88,6 +88,8 @@ LitColors LightVertex(const LightingSetup& setup, const LightingInput& input) {
     Vec4 ambientSum{};
     Vec4 diffuseSum{};
     Vec4 specularSum{};
+    Vec3 toEye{};  // worked out for the first light with a highlight, the same for all
+    bool toEyeKnown = false;
     for (const CameraSpaceLight& light : setup.lights) {
         Vec3 toLight;  // L: normalized, from the vertex to the light
         float attenuation = 1.0f;  // directional lights: 1 (R-C.35.1)
@@ -137,7 +139,10 @@ LitColors LightVertex(const LightingSetup& setup, const LightingInput& input) {
         // toward -z (DirectX 8 SDK "Specular Formula":
         // h = norm((0,0,-1) + Ld)). The seed's (0, 0, 1) at L4650 is
         // erratum Z.23 and is not followed.
-        const Vec3 toEye = setup.localViewer ? Normalize(-input.position) : Vec3{0.0f, 0.0f, -1.0f};
+        if (!toEyeKnown) {
+            toEye = setup.localViewer ? Normalize(-input.position) : Vec3{0.0f, 0.0f, -1.0f};
+            toEyeKnown = true;
+        }
         const Vec3 halfway = Normalize(toLight + toEye);
         // max(N.H, 0)^Power, the same clamped dot product. Power is used as
         // given: Power 0 gives pow(x, 0) = 1 (also at N.H <= 0, C's

@@ -5,6 +5,7 @@
 
 #include "core/geometry/clip_polygon.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -112,10 +113,31 @@ int ProvokingCorner(const AssembledPrimitive& primitive, unsigned cornerCount) {
 
 class ScreenPrimitiveBuilder {
 public:
-    ScreenPrimitiveBuilder(const ProcessedVertex* vertices, const uint32_t* order, const GeometrySettings& settings,
-                           ScreenPrimitives* out)
-        : vertices_(vertices), order_(order), settings_(settings), mapping_(settings.viewport), out_(out) {
+    ScreenPrimitiveBuilder(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
+                           const GeometrySettings& settings, ScreenPrimitives* out, ScreenVertexCache* cache)
+        : vertices_(vertices), order_(order), settings_(settings), mapping_(settings.viewport), out_(out),
+          cache_(cache) {
         MakeClipPlanes();
+        // The previous output's vertices are gone: forget where they were.
+        if (cache_->screenIndex.size() != vertexCount) {
+            cache_->screenIndex.assign(vertexCount, ScreenVertexCache::kNone);
+            cache_->inOutput.clear();
+        }
+        for (uint32_t vertex : cache_->inOutput) cache_->screenIndex[vertex] = ScreenVertexCache::kNone;
+        cache_->inOutput.clear();
+        vertexCount_ = vertexCount;
+    }
+
+    // Triangles: the clip codes and clip-plane bits of every processed
+    // vertex, worked out once for all the triangles that use it.
+    void PrepareClipCodes() {
+        if (settings_.pretransformed || !settings_.clipping || cache_->clipCodes.size() == vertexCount_) return;
+        cache_->clipCodes.resize(vertexCount_);
+        cache_->outside.resize(vertexCount_);
+        for (size_t i = 0; i < vertexCount_; ++i) {
+            cache_->clipCodes[i] = ClipCodes(vertices_[i].position, settings_);
+            cache_->outside[i] = OutsideMask(vertices_[i].position);
+        }
     }
 
     void Point(const AssembledPrimitive& primitive) {
@@ -171,49 +193,79 @@ public:
 
     void Triangle(const AssembledPrimitive& primitive) {
         const int provoking = ProvokingCorner(primitive, 3);
+        const uint32_t processed[3] = {order_[primitive.vertex[0]], order_[primitive.vertex[1]],
+                                       order_[primitive.vertex[2]]};
+        if (!settings_.pretransformed && settings_.clipping) {
+            // Trivial reject against the real view volume: a triangle wholly
+            // past x = w is gone even when the guard band holds it.
+            const DWORD* codes = cache_->clipCodes.data();
+            if ((codes[processed[0]] & codes[processed[1]] & codes[processed[2]]) != 0) return;
+            const uint32_t* outside = cache_->outside.data();
+            if ((outside[processed[0]] & outside[processed[1]] & outside[processed[2]]) != 0) return;
+            const uint32_t clipMask = outside[processed[0]] | outside[processed[1]] | outside[processed[2]];
+            if (clipMask != 0) {
+                ClippedTriangle(primitive, provoking, clipMask);
+                return;
+            }
+            // Trivial accept: inside near, far and the guard band.
+        }
+        // Each corner maps to the screen on its own, so a corner another
+        // triangle already put in the output is taken from there.
+        ScreenVertex computed[3];
+        const ScreenVertex* screen[3];
+        for (unsigned i = 0; i < 3; ++i) {
+            const uint32_t index = cache_->screenIndex[processed[i]];
+            if (index != ScreenVertexCache::kNone) {
+                screen[i] = &out_->vertices[index];
+                continue;
+            }
+            if (!MapToScreen(vertices_[processed[i]], &computed[i])) return;
+            screen[i] = &computed[i];
+        }
+        if (IsCulled(*screen[0], *screen[1], *screen[2], settings_.cullMode)) return;
+        uint32_t index[3];
+        for (unsigned i = 0; i < 3; ++i) {
+            index[i] = cache_->screenIndex[processed[i]];
+            if (index[i] != ScreenVertexCache::kNone) continue;
+            index[i] = Append(computed[i]);  // `screen` may dangle from here on
+            cache_->screenIndex[processed[i]] = index[i];
+            cache_->inOutput.push_back(processed[i]);
+        }
+        out_->primitives.push_back({{index[0], index[1], index[2]}, index[provoking]});
+    }
+
+private:
+    // A corner of a triangle that is not clipped, on the screen: false when
+    // it has no screen position (w <= 0 with clipping off, or not finite),
+    // which drops the triangle.
+    bool MapToScreen(const ProcessedVertex& vertex, ScreenVertex* screen) const {
+        if (settings_.pretransformed) {
+            CopyScreen(vertex, screen);
+            return true;
+        }
+        // D3DRS_CLIPPING FALSE: nothing is clipped, but a vertex with
+        // w <= 0 has no screen position.
+        if (!settings_.clipping && !(vertex.position.w > 0.0f)) return false;
+        return ToScreen(vertex, mapping_, screen);
+    }
+
+    // A triangle that crosses a clip plane: clipped to a polygon whose
+    // vertices are its own.
+    void ClippedTriangle(const AssembledPrimitive& primitive, int provoking, uint32_t clipMask) {
         const ProcessedVertex* corners[3] = {&Corner(primitive, 0), &Corner(primitive, 1), &Corner(primitive, 2)};
         ScreenVertex screen[kMaxClipPolygonVertices];
         int cornerOf[kMaxClipPolygonVertices] = {0, 1, 2};
-        unsigned count = 3;
-        if (settings_.pretransformed) {
-            for (unsigned i = 0; i < 3; ++i) CopyScreen(*corners[i], &screen[i]);
-        } else if (!settings_.clipping) {
-            // D3DRS_CLIPPING FALSE: nothing is clipped, but a vertex with
-            // w <= 0 has no screen position.
-            for (unsigned i = 0; i < 3; ++i) {
-                if (!(corners[i]->position.w > 0.0f) || !ToScreen(*corners[i], mapping_, &screen[i])) return;
-            }
-        } else {
-            // Trivial reject against the real view volume: a triangle wholly
-            // past x = w is gone even when the guard band holds it.
-            const DWORD codesAll = ClipCodes(corners[0]->position, settings_) &
-                                   ClipCodes(corners[1]->position, settings_) &
-                                   ClipCodes(corners[2]->position, settings_);
-            if (codesAll != 0) return;
-            const uint32_t outside[3] = {OutsideMask(corners[0]->position), OutsideMask(corners[1]->position),
-                                         OutsideMask(corners[2]->position)};
-            if ((outside[0] & outside[1] & outside[2]) != 0) return;
-            const uint32_t clipMask = outside[0] | outside[1] | outside[2];
-            if (clipMask == 0) {
-                // Trivial accept: inside near, far and the guard band.
-                for (unsigned i = 0; i < 3; ++i) {
-                    if (!ToScreen(*corners[i], mapping_, &screen[i])) return;
-                }
-            } else {
-                ClipVertex polygon[kMaxClipPolygonVertices];
-                for (unsigned i = 0; i < 3; ++i) polygon[i] = {*corners[i], static_cast<int>(i)};
-                count = ClipPolygonToPlanes(polygon, 3, planes_, clipMask);
-                if (count == 0) return;
-                for (unsigned i = 0; i < count; ++i) {
-                    if (!ToScreen(polygon[i].vertex, mapping_, &screen[i])) return;
-                    cornerOf[i] = polygon[i].corner;
-                }
-            }
+        ClipVertex polygon[kMaxClipPolygonVertices];
+        for (unsigned i = 0; i < 3; ++i) polygon[i] = {*corners[i], static_cast<int>(i)};
+        const unsigned count = ClipPolygonToPlanes(polygon, 3, planes_, clipMask);
+        if (count == 0) return;
+        for (unsigned i = 0; i < count; ++i) {
+            if (!ToScreen(polygon[i].vertex, mapping_, &screen[i])) return;
+            cornerOf[i] = polygon[i].corner;
         }
         EmitFan(screen, cornerOf, count, provoking, *corners[provoking]);
     }
 
-private:
     const ProcessedVertex& Corner(const AssembledPrimitive& primitive, unsigned corner) const {
         return vertices_[order_[primitive.vertex[corner]]];
     }
@@ -306,29 +358,45 @@ private:
     ClipPlane planes_[kMaxClipPlanes]{};
     uint32_t activePlanes_ = 0;
     ScreenPrimitives* out_;
+    ScreenVertexCache* cache_;
+    size_t vertexCount_ = 0;
 };
 
 }  // namespace
 
-void BuildScreenPrimitives(const ProcessedVertex* vertices, const uint32_t* order,
-                           const std::vector<AssembledPrimitive>& primitives, PrimitiveClass primitiveClass,
-                           const GeometrySettings& settings, ScreenPrimitives* out) {
+void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
+                           const AssembledPrimitive* primitives, size_t primitiveCount, PrimitiveClass primitiveClass,
+                           const GeometrySettings& settings, ScreenPrimitives* out, ScreenVertexCache* cache) {
     out->primitiveClass = primitiveClass;
     out->vertices.clear();
     out->primitives.clear();
     const size_t cornerCount =
         primitiveClass == PrimitiveClass::kPoint ? 1 : primitiveClass == PrimitiveClass::kLine ? 2 : 3;
-    out->vertices.reserve(primitives.size() * cornerCount);
-    out->primitives.reserve(primitives.size());
+    out->vertices.reserve(primitiveCount * cornerCount);
+    out->primitives.reserve(primitiveCount);
 
-    ScreenPrimitiveBuilder builder(vertices, order, settings, out);
-    for (const AssembledPrimitive& primitive : primitives) {
+    ScreenPrimitiveBuilder builder(vertices, vertexCount, order, settings, out, cache);
+    if (primitiveClass == PrimitiveClass::kTriangle) builder.PrepareClipCodes();
+    for (size_t i = 0; i < primitiveCount; ++i) {
         switch (primitiveClass) {
-        case PrimitiveClass::kPoint: builder.Point(primitive); break;
-        case PrimitiveClass::kLine: builder.Line(primitive); break;
-        case PrimitiveClass::kTriangle: builder.Triangle(primitive); break;
+        case PrimitiveClass::kPoint: builder.Point(primitives[i]); break;
+        case PrimitiveClass::kLine: builder.Line(primitives[i]); break;
+        case PrimitiveClass::kTriangle: builder.Triangle(primitives[i]); break;
         }
     }
+}
+
+void BuildScreenPrimitives(const ProcessedVertex* vertices, const uint32_t* order,
+                           const std::vector<AssembledPrimitive>& primitives, PrimitiveClass primitiveClass,
+                           const GeometrySettings& settings, ScreenPrimitives* out) {
+    // The processed vertices the primitives reach.
+    size_t vertexCount = 0;
+    for (const AssembledPrimitive& primitive : primitives) {
+        for (uint32_t position : primitive.vertex) vertexCount = std::max<size_t>(vertexCount, size_t(order[position]) + 1);
+    }
+    ScreenVertexCache cache;
+    BuildScreenPrimitives(vertices, vertexCount, order, primitives.data(), primitives.size(), primitiveClass, settings,
+                          out, &cache);
 }
 
 }  // namespace soft9

@@ -72,12 +72,39 @@ struct ScreenPrimitives {
     std::vector<ScreenPrimitive> primitives;  // in submission order
 };
 
+// What building screen primitives works out per processed vertex, once for
+// all the triangles that share it: its clip codes and clip-plane bits, and
+// its ScreenVertex in the current output. One cache serves every
+// BuildScreenPrimitives call over the same processed vertices and settings
+// (a draw built and drawn in parts); Reset it for other vertices.
+struct ScreenVertexCache {
+    static constexpr uint32_t kNone = UINT32_MAX;
+    std::vector<DWORD> clipCodes;         // per processed vertex, filled on first use
+    std::vector<uint32_t> outside;        // its clip-plane bits (screen_primitives.cpp)
+    std::vector<uint32_t> screenIndex;    // its vertex in the current output, or kNone
+    std::vector<uint32_t> inOutput;       // the processed vertices whose screenIndex is set
+    void Reset() {
+        clipCodes.clear();
+        outside.clear();
+        screenIndex.clear();
+        inOutput.clear();
+    }
+};
+
 // Runs steps 1-4 over `primitives`, whose vertex positions index `order`
 // (order[position] is the index into `vertices` of that draw vertex; this
 // is how indexed draws share processed vertices). Clears and fills `out`.
 // Points are kept when their center is inside the volume (no guard band
 // for points: D3D9 drops a point whose center is clipped). Lines are clipped
-// like triangles and never culled.
+// like triangles and never culled. Triangles that need no clipping share
+// the ScreenVertex of a processed vertex they have in common (it maps to
+// the same screen position either way); clipped ones get vertices of their
+// own. `vertexCount` is the number of processed vertices.
+void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
+                           const AssembledPrimitive* primitives, size_t primitiveCount, PrimitiveClass primitiveClass,
+                           const GeometrySettings& settings, ScreenPrimitives* out, ScreenVertexCache* cache);
+
+// The same for a whole list, with a cache of its own.
 void BuildScreenPrimitives(const ProcessedVertex* vertices, const uint32_t* order,
                            const std::vector<AssembledPrimitive>& primitives, PrimitiveClass primitiveClass,
                            const GeometrySettings& settings, ScreenPrimitives* out);

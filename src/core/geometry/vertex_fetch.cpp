@@ -124,14 +124,11 @@ Vec4 DecodeDeclType(BYTE type, const uint8_t* bytes) {
     }
 }
 
-void FetchVertex(const InputLayout& layout, const VertexStreamView* streams, const uint32_t* streamElementIndex,
+bool FetchVertex(const InputLayout& layout, const VertexStreamView* streams, const uint32_t* streamElementIndex,
                  Vec4* slots) {
+    bool whole = true;
     for (const InputElement& element : layout.elements) {
         const unsigned byteSize = DeclTypeByteSize(element.type);
-        if (byteSize == 0) {
-            slots[element.slot] = DecodeDeclType(element.type, nullptr);
-            continue;
-        }
         const VertexStreamView& stream = streams[element.stream];
         // 64-bit: a 32-bit index times a 32-bit stride plus offset and size
         // cannot wrap, so an index near 2^32 is seen to be out of range
@@ -139,12 +136,19 @@ void FetchVertex(const InputLayout& layout, const VertexStreamView* streams, con
         const uint64_t begin =
             uint64_t(streamElementIndex[element.stream]) * uint64_t(stream.stride) + uint64_t(element.offset);
         const uint64_t end = begin + byteSize;
-        if (stream.data == nullptr || end > uint64_t(stream.size)) {
+        const bool inside = stream.data != nullptr && end <= uint64_t(stream.size);
+        whole = whole && inside;
+        if (byteSize == 0) {
+            slots[element.slot] = DecodeDeclType(element.type, nullptr);
+            continue;
+        }
+        if (!inside) {
             slots[element.slot] = kZero;  // vertex_fetch.h: nothing read, (0, 0, 0, 0)
             continue;
         }
         slots[element.slot] = DecodeDeclType(element.type, stream.data + begin);
     }
+    return whole;
 }
 
 }  // namespace soft9

@@ -64,7 +64,9 @@ Vec4 DecodeDeclType(BYTE type, const uint8_t* bytes);
 // the caller initialized them. `streams` and `streamElementIndex` hold an
 // entry for every stream the layout names. An element of a type that reads
 // no bytes (UNUSED) gets DecodeDeclType's (0, 0, 0, 1) and reads nothing.
-void FetchVertex(const InputLayout& layout, const VertexStreamView* streams, const uint32_t* streamElementIndex,
+// Returns whether every element lies inside its stream (an UNUSED one at
+// its offset, with no bytes), i.e. whether the vertex was read whole.
+bool FetchVertex(const InputLayout& layout, const VertexStreamView* streams, const uint32_t* streamElementIndex,
                  Vec4* slots);
 
 }  // namespace soft9

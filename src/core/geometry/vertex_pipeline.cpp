@@ -2,6 +2,7 @@
 
 #include "core/geometry/screen_primitives.h"
 #include "core/geometry/shader_vertex_stage.h"
+#include "core/sched/worker_pool.h"
 
 #include <algorithm>
 #include <vector>
@@ -18,56 +19,80 @@ uint32_t ToFetchIndex(int64_t index) {
     return (index < 0 || index > int64_t(kOutOfRangeIndex)) ? kOutOfRangeIndex : uint32_t(index);
 }
 
-bool ElementsInRange(const InputLayout& layout, const VertexStreamView* views, const uint32_t* elementIndex) {
-    for (const InputElement& element : layout.elements) {
-        const VertexStreamView& view = views[element.stream];
-        const uint64_t end = uint64_t(elementIndex[element.stream]) * view.stride + element.offset +
-                             DeclTypeByteSize(element.type);
-        if (view.data == nullptr || end > view.size) return false;
-    }
-    return true;
-}
+// What fetching reads for every vertex of a draw, worked out once: the
+// stream views and, for instance-data streams, the instance's element.
+struct FetchContext {
+    const InputLayout* layout = nullptr;
+    VertexStreamView views[kVertexStreams];
+    bool instanceData[kVertexStreams] = {};
+    uint32_t instanceElement[kVertexStreams] = {};
 
-// The element index each stream reads for vertex `vertex` (instance-data
-// streams: the instance's element).
-void StreamElementIndices(const VertexSource& source, uint32_t vertex, uint32_t* elementIndex) {
-    for (unsigned stream = 0; stream < kVertexStreams; ++stream) {
-        const VertexStreamInput& input = source.streams[stream];
-        elementIndex[stream] = input.instanceData ? source.instance / std::max<uint32_t>(input.divider, 1) : vertex;
+    explicit FetchContext(const VertexSource& source) : layout(source.layout) {
+        for (unsigned stream = 0; stream < kVertexStreams; ++stream) {
+            const VertexStreamInput& input = source.streams[stream];
+            views[stream] = input.view;
+            instanceData[stream] = input.instanceData;
+            if (input.instanceData) instanceElement[stream] = source.instance / std::max<uint32_t>(input.divider, 1);
+        }
     }
-}
+};
 
 // Fetches vertex `vertexIndex` into `slotCount` Vec4s (absent slots (0, 0,
-// 0, 1)); false when it reads outside a stream.
-bool FetchOne(const VertexSource& source, int64_t vertexIndex, Vec4* slots, unsigned slotCount) {
+// 0, 1)); false when it reads outside a stream. Each stream reads element
+// `vertex`, instance-data streams the instance's element.
+bool FetchOne(const FetchContext& context, int64_t vertexIndex, Vec4* slots, unsigned slotCount) {
     uint32_t elementIndex[kVertexStreams];
     const uint32_t vertex = ToFetchIndex(vertexIndex);
-    StreamElementIndices(source, vertex, elementIndex);
+    for (unsigned stream = 0; stream < kVertexStreams; ++stream)
+        elementIndex[stream] = context.instanceData[stream] ? context.instanceElement[stream] : vertex;
     for (unsigned i = 0; i < slotCount; ++i) slots[i] = {0.0f, 0.0f, 0.0f, 1.0f};
-    VertexStreamView views[kVertexStreams];
-    for (unsigned stream = 0; stream < kVertexStreams; ++stream) views[stream] = source.streams[stream].view;
-    FetchVertex(*source.layout, views, elementIndex, slots);
-    return vertex != kOutOfRangeIndex && ElementsInRange(*source.layout, views, elementIndex);
+    const bool whole = FetchVertex(*context.layout, context.views, elementIndex, slots);
+    return vertex != kOutOfRangeIndex && whole;
 }
 
-// Processes the vertices `indices` names into out->processed / out->valid
-// (already sized), through fixed function or the vertex shader.
-void ProcessVertexList(const VertexSource& source, const FfVertexSetup& setup, const std::vector<int64_t>& indices,
-                       DrawVertices* out) {
+// Processes indices[first, first + count) into the same entries of
+// out->processed / out->valid (already sized), through fixed function or
+// the vertex shader.
+void ProcessVertexRange(const VertexSource& source, const FetchContext& context, const FfVertexSetup& setup,
+                        const int64_t* indices, size_t first, size_t count, DrawVertices* out) {
     if (source.shader) {
         // Shaders run 16 vertices per batch: fetch everything, then run.
         const unsigned slots = source.shader->inputCount;
-        std::vector<Vec4> inputs(indices.size() * std::max(slots, 1u));
-        for (size_t i = 0; i < indices.size(); ++i)
-            out->valid[i] = FetchOne(source, indices[i], inputs.data() + i * slots, slots);
-        RunShaderVertices(*source.shader, inputs.data(), indices.size(), out->processed.data());
+        std::vector<Vec4> inputs(count * std::max(slots, 1u));
+        for (size_t i = 0; i < count; ++i)
+            out->valid[first + i] = FetchOne(context, indices[first + i], inputs.data() + i * slots, slots);
+        RunShaderVertices(*source.shader, inputs.data(), count, out->processed.data() + first);
         return;
     }
-    for (size_t i = 0; i < indices.size(); ++i) {
+    for (size_t i = first; i < first + count; ++i) {
         Vec4 inputs[kFfInputCount];
-        out->valid[i] = FetchOne(source, indices[i], inputs, kFfInputCount);
+        out->valid[i] = FetchOne(context, indices[i], inputs, kFfInputCount);
         RunFfVertexProgram(setup, inputs, &out->processed[i]);
     }
+}
+
+// Vertices per task when a draw's vertices are spread over the workers: a
+// multiple of every shader batch size, so that the shader batches are the
+// same as on one thread (each vertex's result depends on it alone anyway).
+constexpr size_t kVerticesPerTask = 4096;
+
+// Processes the vertices `indices` names into out->processed / out->valid
+// (already sized). Every vertex is independent of the others, so large
+// draws split them over the worker threads; the results are the same.
+void ProcessVertexList(const VertexSource& source, const FfVertexSetup& setup, const std::vector<int64_t>& indices,
+                       DrawVertices* out) {
+    const FetchContext context(source);
+    const size_t tasks = (indices.size() + kVerticesPerTask - 1) / kVerticesPerTask;
+    WorkerPool& pool = WorkerPool::Instance();
+    if (tasks < 2 || pool.ThreadCount() < 2) {
+        ProcessVertexRange(source, context, setup, indices.data(), 0, indices.size(), out);
+        return;
+    }
+    pool.ParallelFor(unsigned(tasks), [&](unsigned task) {
+        const size_t first = size_t(task) * kVerticesPerTask;
+        ProcessVertexRange(source, context, setup, indices.data(), first,
+                           std::min(kVerticesPerTask, indices.size() - first), out);
+    });
 }
 
 }  // namespace
@@ -81,11 +106,15 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
     const auto [lowest, highest] = std::minmax_element(sequence.begin(), sequence.end());
     const uint64_t span = uint64_t(*highest - *lowest) + 1;
 
-    std::vector<int64_t> indices;
+    // Scratch kept per thread for the next draw (a draw never runs inside
+    // another on the same thread); a large draw's is given back below.
+    thread_local std::vector<int64_t> indices;
+    thread_local std::vector<uint32_t> slotOf;
+    indices.clear();
     if (span <= 2 * uint64_t(sequence.size()) + 64) {
         // The usual case (a mesh's indices cover a compact range): mark the
         // vertices used, process each once, map draw vertices to them.
-        std::vector<uint32_t> slotOf(span, kOutOfRangeIndex);
+        slotOf.assign(span, kOutOfRangeIndex);
         for (int64_t index : sequence) slotOf[size_t(index - *lowest)] = 0;
         uint32_t next = 0;
         for (uint64_t offset = 0; offset < span; ++offset) {
@@ -104,6 +133,9 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
     out->processed.resize(indices.size());
     out->valid.resize(indices.size());
     ProcessVertexList(source, setup, indices, out);
+    constexpr size_t kKeptEntries = 1u << 16;
+    if (indices.capacity() > kKeptEntries) std::vector<int64_t>().swap(indices);
+    if (slotOf.capacity() > kKeptEntries) std::vector<uint32_t>().swap(slotOf);
 }
 
 void DropPrimitivesWithInvalidVertices(const DrawVertices& vertices, std::vector<AssembledPrimitive>* primitives,
