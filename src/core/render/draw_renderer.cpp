@@ -123,11 +123,16 @@ constexpr size_t kTriangleChunk = 4096;
 // Triangles per set-up task: the workers prepare a chunk's parts at once.
 constexpr size_t kPreparePart = 512;
 
-// The prepared triangles of the chunk being drawn, kept between draws on
-// the drawing thread (so the buffer is not allocated per draw).
+// The prepared triangles of the chunk being drawn and its tile bins, kept
+// between draws on the drawing thread (so nothing is allocated per draw: a
+// UI's small draws paid more for the vectors than for their pixels).
 struct PreparedChunk {
     std::vector<PreparedTriangle> triangles;
     std::vector<uint8_t> accepted;  // slot i holds a triangle that may cover pixels
+    // Per tile, the chunk's triangles in submission order; every bin is
+    // empty between chunks (only the busy ones are cleared).
+    std::vector<std::vector<uint32_t>> bins;
+    std::vector<unsigned> busy;  // the tiles with triangles, in first-binned order
 };
 
 void PrepareChunk(const ScreenPrimitives& primitives, const PixelPipelineSetup& setup, bool perSample, size_t first,
@@ -149,7 +154,7 @@ void PrepareChunk(const ScreenPrimitives& primitives, const PixelPipelineSetup& 
 }
 
 // Bins the chunk's first triangleCount slots to tiles and draws the tiles.
-void RenderTriangleChunk(const PixelPipelineSetup& setup, TriangleCoverage mode, const PreparedChunk& chunk,
+void RenderTriangleChunk(const PixelPipelineSetup& setup, TriangleCoverage mode, PreparedChunk& chunk,
                          size_t triangleCount) {
     const bool perSample = mode == TriangleCoverage::kSamples;
     const std::vector<PreparedTriangle>& triangles = chunk.triangles;
@@ -166,7 +171,9 @@ void RenderTriangleChunk(const PixelPipelineSetup& setup, TriangleCoverage mode,
         return RasterRect{x, y, x + kRenderTileSize, y + kRenderTileSize};
     };
     // Bin: each tile's triangles in submission order.
-    std::vector<std::vector<uint32_t>> bins(size_t(columns) * rows);
+    std::vector<std::vector<uint32_t>>& bins = chunk.bins;
+    std::vector<unsigned>& busy = chunk.busy;
+    if (bins.size() < size_t(columns) * rows) bins.resize(size_t(columns) * rows);
     for (uint32_t i = 0; i < triangleCount; ++i) {
         if (!chunk.accepted[i]) continue;
         const RasterRect area = Intersect(triangles[i].edges.bounds, clip);
@@ -185,13 +192,10 @@ void RenderTriangleChunk(const PixelPipelineSetup& setup, TriangleCoverage mode,
                         continue;
                     }
                 }
+                if (bins[tile].empty()) busy.push_back(tile);
                 bins[tile].push_back(i);
             }
         }
-    }
-    std::vector<unsigned> busy;
-    for (unsigned tile = 0; tile < bins.size(); ++tile) {
-        if (!bins[tile].empty()) busy.push_back(tile);
     }
     const auto drawTile = [&](unsigned index) {
         const unsigned tile = busy[index];
@@ -233,6 +237,8 @@ void RenderTriangleChunk(const PixelPipelineSetup& setup, TriangleCoverage mode,
     } else {
         WorkerPool::Instance().ParallelFor(unsigned(busy.size()), drawTile);
     }
+    for (unsigned tile : busy) bins[tile].clear();
+    busy.clear();
 }
 
 void RenderTriangles(const ScreenPrimitives& primitives, const PixelPipelineSetup& setup) {
