@@ -337,6 +337,7 @@ std::unique_ptr<StageSampling[]> Device::BuildVertexSampling(const ShaderProgram
     for (unsigned s = 0; s < 4; ++s) {
         const int slot = TextureStageState::SamplerSlot(D3DVERTEXTEXTURESAMPLER0 + s);
         if (!((io.samplerMask >> s) & 1u) || !textures[slot]) continue;
+        if (!TextureFitsSampler(io, s, *textures[slot])) continue;  // reads as unbound
         textures[slot]->RefreshStaleSubLevels();
         BuildSlotSampling(state, unsigned(slot), &sampling[s]);
         setup->samplers[s] = &sampling[s].sampler;

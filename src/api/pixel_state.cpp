@@ -52,6 +52,17 @@ RasterRect ClipRectangle(const PixelStateView& state, const Surface& target) {
 
 }  // namespace
 
+bool TextureFitsSampler(const ShaderInterface& program, unsigned sampler, const TextureBase& texture) {
+    if (!program.version.AtLeast(2, 0) || sampler >= 16) return true;
+    const D3DRESOURCETYPE type = texture.Spec().type;
+    switch (program.samplerTypes[sampler]) {
+    case D3DSTT_2D: return type == D3DRTYPE_TEXTURE;
+    case D3DSTT_CUBE: return type == D3DRTYPE_CUBETEXTURE;
+    case D3DSTT_VOLUME: return type == D3DRTYPE_VOLUMETEXTURE;
+    default: return false;
+    }
+}
+
 void BuildSlotSampling(const PixelStateView& state, unsigned slot, StageSampling* sampling) {
     TextureBase& texture = *state.textures[slot];
     DescribeTexture(texture, state.palette, &sampling->texture);
@@ -158,6 +169,7 @@ std::unique_ptr<PixelPipelineSetup> BuildPixelPipelineSetup(const PixelStateView
         const ShaderInterface& io = InterfaceOf(*state.pixelShader);
         for (unsigned s = 0; s < 16; ++s) {
             if (!((io.samplerMask >> s) & 1u) || !state.textures[s]) continue;
+            if (!TextureFitsSampler(io, s, *state.textures[s])) continue;  // reads as unbound
             BuildSlotSampling(state, s, &setup->shaderSampling[s]);
             shader.samplers[s] = &setup->shaderSampling[s].sampler;
         }

@@ -35,6 +35,14 @@ struct PixelStateView {
 // TextureStageState::SamplerSlot) as its sampler states set it up.
 void BuildSlotSampling(const PixelStateView& state, unsigned slot, StageSampling* sampling);
 
+// Whether `texture` may be sampled through the program's sampler `sampler`:
+// a shader of version 2.0 or later declares each sampler's type (dcl_2d,
+// dcl_cube, dcl_volume) and a texture of another type is read as if none
+// were bound, (0, 0, 0, 1) (D3D9 leaves the mismatch undefined;
+// docs/robustness.md, "Robust access"). ps_1_x declares no types: there
+// the bound texture decides.
+bool TextureFitsSampler(const ShaderInterface& program, unsigned sampler, const TextureBase& texture);
+
 // The setup, or nullptr when nothing can be drawn (a render target format
 // soft9 cannot write, an empty clip rectangle). The setup holds the texture
 // views its samplers point into, so it is built in place and not copied.
