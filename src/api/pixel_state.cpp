@@ -186,7 +186,12 @@ std::unique_ptr<PixelPipelineSetup> BuildPixelPipelineSetup(const PixelStateView
     }
     setup->layout.flatVaryings = rs[D3DRS_SHADEMODE] == D3DSHADE_FLAT ? kFlatShadedVaryings : 0;
     setup->lastPixel = rs[D3DRS_LASTPIXEL] != FALSE;
-    setup->fillMode = rs[D3DRS_FILLMODE];
+    // A D3DRS_FILLMODE outside D3DFILLMODE fills solid (the default; D3D9
+    // leaves it undefined). The renderer treats every non-SOLID value as a
+    // conversion to points or lines, and an unknown one converted to
+    // triangles again without end (docs/robustness.md, finding 4).
+    const DWORD fillMode = rs[D3DRS_FILLMODE];
+    setup->fillMode = fillMode == D3DFILL_POINT || fillMode == D3DFILL_WIREFRAME ? fillMode : DWORD(D3DFILL_SOLID);
     setup->antialiasedLines = rs[D3DRS_ANTIALIASEDLINEENABLE] != FALSE;
     setup->pointSprites.spriteEnable = rs[D3DRS_POINTSPRITEENABLE] != FALSE;
     for (unsigned set = 0; set < kMaxTextureCoordinateSets; ++set)

@@ -490,3 +490,125 @@ TEST_F(RobustAccessTest, UserPointerIndicesPastTheirRangeReadNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+// The vertex of the state sweep: untransformed, lit, coloured, textured.
+struct LitVertex {
+    float x, y, z;
+    float nx, ny, nz;
+    D3DCOLOR diffuse, specular;
+    float u, v;
+};
+constexpr DWORD kLitFvf = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_SPECULAR | D3DFVF_TEX1;
+
+// A scene that reaches most of the fixed-function pipeline: a light,
+// vertex fog, a texture on stages 0 and 1, blending, depth and stencil.
+void SetBusyState(IDirect3DDevice9* device, IDirect3DBaseTexture9* texture) {
+    D3DLIGHT9 light{};
+    light.Type = D3DLIGHT_POINT;
+    light.Diffuse = {1, 1, 1, 1};
+    light.Specular = {1, 1, 1, 1};
+    light.Position = {0, 0, -2};
+    light.Range = 10;
+    light.Attenuation0 = 1;
+    EXPECT_EQ(device->SetLight(0, &light), D3D_OK);
+    EXPECT_EQ(device->LightEnable(0, TRUE), D3D_OK);
+    D3DMATERIAL9 material{};
+    material.Diffuse = {1, 1, 1, 1};
+    material.Specular = {1, 1, 1, 1};
+    material.Power = 8;
+    EXPECT_EQ(device->SetMaterial(&material), D3D_OK);
+    const DWORD states[][2] = {{D3DRS_LIGHTING, TRUE},         {D3DRS_SPECULARENABLE, TRUE},
+                               {D3DRS_FOGENABLE, TRUE},        {D3DRS_FOGVERTEXMODE, D3DFOG_LINEAR},
+                               {D3DRS_ALPHABLENDENABLE, TRUE}, {D3DRS_ZENABLE, D3DZB_TRUE},
+                               {D3DRS_STENCILENABLE, TRUE},    {D3DRS_ALPHATESTENABLE, TRUE},
+                               {D3DRS_CLIPPLANEENABLE, 1},     {D3DRS_NORMALIZENORMALS, TRUE}};
+    for (const auto& s : states) EXPECT_EQ(device->SetRenderState(D3DRENDERSTATETYPE(s[0]), s[1]), D3D_OK);
+    const float plane[4] = {0, 0, 1, 1};
+    EXPECT_EQ(device->SetClipPlane(0, plane), D3D_OK);
+    for (DWORD stage = 0; stage < 2; ++stage) {
+        EXPECT_EQ(device->SetTexture(stage, texture), D3D_OK);
+        EXPECT_EQ(device->SetTextureStageState(stage, D3DTSS_COLOROP, D3DTOP_MODULATE), D3D_OK);
+        EXPECT_EQ(device->SetTextureStageState(stage, D3DTSS_COLORARG1, D3DTA_TEXTURE), D3D_OK);
+        EXPECT_EQ(device->SetTextureStageState(stage, D3DTSS_COLORARG2, stage ? D3DTA_CURRENT : D3DTA_DIFFUSE),
+                  D3D_OK);
+    }
+}
+
+void DrawLitTriangle(IDirect3DDevice9* device) {
+    const LitVertex triangle[3] = {{-1, -1, 0.5f, 0, 0, -1, 0xFFFF0000, 0xFF202020, 0, 0},
+                                   {-1, 1, 0.5f, 0, 0, -1, 0xFF00FF00, 0xFF202020, 0, 1},
+                                   {1, -1, 0.5f, 0, 0, -1, 0xFF0000FF, 0xFF202020, 1, 0}};
+    EXPECT_EQ(device->SetFVF(kLitFvf), D3D_OK);
+    EXPECT_EQ(device->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, triangle, sizeof triangle[0]), D3D_OK);
+    // The same vertices as points (sizes, sprites, scale) and lines.
+    EXPECT_EQ(device->DrawPrimitiveUP(D3DPT_POINTLIST, 3, triangle, sizeof triangle[0]), D3D_OK);
+    EXPECT_EQ(device->DrawPrimitiveUP(D3DPT_LINESTRIP, 2, triangle, sizeof triangle[0]), D3D_OK);
+}
+
+// Values outside a state's enum (SetRenderState, SetTextureStageState and
+// SetSamplerState take any DWORD: the references document no error for a
+// value) are stored, and a draw reading them succeeds and reads nothing
+// out of bounds (D3D9 leaves what it draws undefined; soft9 draws
+// something of its own choosing, which this test does not pin down).
+const DWORD kBadValues[] = {0, 100, 0x7FFFFFFF, 0xFFFFFFFF, 0x7F800000 /* +inf */, 0xFFC00000 /* NaN */};
+
+TEST(RobustStateValues, RenderStatesOutsideTheirEnumsDrawSafely) {
+    Objects o;
+    IDirect3DDevice9* device = o.device;
+    SetBusyState(device, o.texture.get());
+    unsigned swept = 0;
+    for (DWORD state = 0; state < 256; ++state) {
+        DWORD saved = 0;
+        if (device->GetRenderState(D3DRENDERSTATETYPE(state), &saved) != D3D_OK) continue;
+        ++swept;
+        for (DWORD value : kBadValues) {
+            SCOPED_TRACE(testing::Message() << "render state " << state << " = " << std::hex << value);
+            ASSERT_EQ(device->SetRenderState(D3DRENDERSTATETYPE(state), value), D3D_OK);
+            EXPECT_EQ(device->BeginScene(), D3D_OK);
+            DrawLitTriangle(device);
+            EXPECT_EQ(device->EndScene(), D3D_OK);
+        }
+        ASSERT_EQ(device->SetRenderState(D3DRENDERSTATETYPE(state), saved), D3D_OK);
+    }
+    EXPECT_GT(swept, 100u);  // D3DRS_ZENABLE (7) to D3DRS_BLENDOPALPHA (209), with gaps
+    ExpectObjectsUsable(o);
+    ExpectDeviceRenders(device);
+}
+
+TEST(RobustStateValues, TextureStageAndSamplerStatesOutsideTheirEnumsDrawSafely) {
+    Objects o;
+    IDirect3DDevice9* device = o.device;
+    SetBusyState(device, o.texture.get());
+    for (DWORD stage = 0; stage < 2; ++stage) {
+        for (DWORD type = D3DTSS_COLOROP; type <= D3DTSS_CONSTANT; ++type) {
+            DWORD saved = 0;
+            if (device->GetTextureStageState(stage, D3DTEXTURESTAGESTATETYPE(type), &saved) != D3D_OK) continue;
+            for (DWORD value : kBadValues) {
+                SCOPED_TRACE(testing::Message() << "stage " << stage << " state " << type << " = " << std::hex << value);
+                ASSERT_EQ(device->SetTextureStageState(stage, D3DTEXTURESTAGESTATETYPE(type), value), D3D_OK);
+                EXPECT_EQ(device->BeginScene(), D3D_OK);
+                DrawLitTriangle(device);
+                EXPECT_EQ(device->EndScene(), D3D_OK);
+            }
+            ASSERT_EQ(device->SetTextureStageState(stage, D3DTEXTURESTAGESTATETYPE(type), saved), D3D_OK);
+        }
+    }
+    for (DWORD type = D3DSAMP_ADDRESSU; type <= D3DSAMP_DMAPOFFSET; ++type) {
+        DWORD saved = 0;
+        ASSERT_EQ(device->GetSamplerState(0, D3DSAMPLERSTATETYPE(type), &saved), D3D_OK);
+        for (DWORD value : kBadValues) {
+            SCOPED_TRACE(testing::Message() << "sampler state " << type << " = " << std::hex << value);
+            ASSERT_EQ(device->SetSamplerState(0, D3DSAMPLERSTATETYPE(type), value), D3D_OK);
+            EXPECT_EQ(device->BeginScene(), D3D_OK);
+            DrawLitTriangle(device);
+            EXPECT_EQ(device->EndScene(), D3D_OK);
+        }
+        ASSERT_EQ(device->SetSamplerState(0, D3DSAMPLERSTATETYPE(type), saved), D3D_OK);
+    }
+    ExpectObjectsUsable(o);
+    ExpectDeviceRenders(device);
+}
+
+}  // namespace
