@@ -101,6 +101,18 @@ std::vector<Row> Direct3D9Rows() {
              return o.d3d->CheckDeviceFormat(kBadAdapter, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_TEXTURE,
                                              D3DFMT_A8R8G8B8);
          }},
+        {"IDirect3D9", "CheckDeviceFormat", "RType 0 (not a D3DRESOURCETYPE)", D3DERR_INVALIDCALL,
+         "MS reference CheckDeviceFormat: D3DERR_INVALIDCALL for an invalid parameter",
+         [](Objects& o) {
+             return o.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRESOURCETYPE(0),
+                                             D3DFMT_A8R8G8B8);
+         }},
+        {"IDirect3D9", "CheckDeviceFormat", "RENDERTARGET usage for D3DFMT_DXT1", D3DERR_NOTAVAILABLE,
+         "MS reference CheckDeviceFormat: D3DERR_NOTAVAILABLE if the format is not acceptable for the usage",
+         [](Objects& o) {
+             return o.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET,
+                                             D3DRTYPE_TEXTURE, D3DFMT_DXT1);
+         }},
         {"IDirect3D9", "CheckDeviceMultiSampleType", "Adapter 1", D3DERR_INVALIDCALL, kAdapterRule,
          [](Objects& o) {
              DWORD levels = 0;

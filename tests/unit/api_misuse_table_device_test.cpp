@@ -369,6 +369,46 @@ std::vector<Row> FixedFunctionRows() {
          }},
         {"IDirect3DDevice9", "GetClipPlane", "NULL pPlane", D3DERR_INVALIDCALL, kBadPointer,
          [](Objects& o) { return o.device->GetClipPlane(0, nullptr); }},
+        {"IDirect3DDevice9", "SetTransform", "State 100 (between D3DTS_TEXTURE7 and D3DTS_WORLD)", D3DERR_INVALIDCALL,
+         "MS reference D3DTRANSFORMSTATETYPE: VIEW, PROJECTION, TEXTURE0-7, WORLDMATRIX(0-255)",
+         [](Objects& o) {
+             const D3DMATRIX m{};
+             return o.device->SetTransform(D3DTRANSFORMSTATETYPE(100), &m);
+         }},
+        {"IDirect3DDevice9", "SetTransform", "State 512 (past D3DTS_WORLDMATRIX(255))", D3DERR_INVALIDCALL, "as above",
+         [](Objects& o) {
+             const D3DMATRIX m{};
+             return o.device->SetTransform(D3DTRANSFORMSTATETYPE(512), &m);
+         }},
+        {"IDirect3DDevice9", "GetTransform", "State 100", D3DERR_INVALIDCALL, "as above",
+         [](Objects& o) {
+             D3DMATRIX m;
+             return o.device->GetTransform(D3DTRANSFORMSTATETYPE(100), &m);
+         }},
+        {"IDirect3DDevice9", "MultiplyTransform", "State 0xFFFFFFFF", D3DERR_INVALIDCALL, "as above",
+         [](Objects& o) {
+             const D3DMATRIX m{};
+             return o.device->MultiplyTransform(D3DTRANSFORMSTATETYPE(0xFFFFFFFF), &m);
+         }},
+        {"IDirect3DDevice9", "SetRenderState", "State 0 (no such state)", D3DERR_INVALIDCALL,
+         "MS reference D3DRENDERSTATETYPE / SetRenderState: D3DERR_INVALIDCALL for an invalid parameter",
+         [](Objects& o) { return o.device->SetRenderState(D3DRENDERSTATETYPE(0), 1); }},
+        {"IDirect3DDevice9", "SetRenderState", "State 1000", D3DERR_INVALIDCALL, "as above",
+         [](Objects& o) { return o.device->SetRenderState(D3DRENDERSTATETYPE(1000), 1); }},
+        {"IDirect3DDevice9", "GetRenderState", "State 0xFFFFFFFF", D3DERR_INVALIDCALL, "as above",
+         [](Objects& o) {
+             DWORD v;
+             return o.device->GetRenderState(D3DRENDERSTATETYPE(0xFFFFFFFF), &v);
+         }},
+        {"IDirect3DDevice9", "SetRenderState", "D3DRS_FILLMODE 0 (outside D3DFILLMODE): stored, fills solid", D3D_OK,
+         "MS reference SetRenderState documents no error for a value; robust access (docs/robustness.md)",
+         [](Objects& o) -> HRESULT {
+             const HRESULT hr = o.device->SetRenderState(D3DRS_FILLMODE, 0);
+             DWORD v = 99;
+             EXPECT_EQ(o.device->GetRenderState(D3DRS_FILLMODE, &v), D3D_OK);
+             EXPECT_EQ(v, 0u);
+             return hr;
+         }},
         {"IDirect3DDevice9", "GetRenderState", "NULL pValue", D3DERR_INVALIDCALL, kBadPointer,
          [](Objects& o) { return o.device->GetRenderState(D3DRS_ZENABLE, nullptr); }},
         {"IDirect3DDevice9", "SetClipStatus", "NULL pClipStatus", D3DERR_INVALIDCALL, kBadPointer,
@@ -709,6 +749,30 @@ std::vector<ExRow> DeviceExRows() {
                        D3D_OK);
              ComPtr<IDirect3DSurface9> dst(s);
              return o.device->ComposeRects(src.get(), dst.get(), nullptr, 1, nullptr, D3DCOMPOSERECTS_COPY, 0, 0);
+         }},
+        {d, "SetConvolutionMonoKernel", "width 0", D3DERR_INVALIDCALL,
+         "MS reference SetConvolutionMonoKernel: width and height 1 to D3DCONVOLUTIONMONO_MAXWIDTH/MAXHEIGHT",
+         [](ExObjects& o) { return o.device->SetConvolutionMonoKernel(0, 1, nullptr, nullptr); }},
+        {d, "SetConvolutionMonoKernel", "height 8 (past D3DCONVOLUTIONMONO_MAXHEIGHT 7)", D3DERR_INVALIDCALL,
+         "as above",
+         [](ExObjects& o) { return o.device->SetConvolutionMonoKernel(1, D3DCONVOLUTIONMONO_MAXHEIGHT + 1, nullptr, nullptr); }},
+        {d, "ComposeRects", "Operation 0 (not a D3DCOMPOSERECTSOP)", D3DERR_INVALIDCALL,
+         "MS reference D3DCOMPOSERECTSOP: COPY, OR, AND, NEG (1 to 4)",
+         [](ExObjects& o) -> HRESULT {
+             IDirect3DSurface9* s = nullptr;
+             EXPECT_EQ(o.device->CreateOffscreenPlainSurface(64, 8, D3DFMT_A1, D3DPOOL_SYSTEMMEM, &s, nullptr),
+                       D3D_OK);
+             ComPtr<IDirect3DSurface9> src(s);
+             EXPECT_EQ(o.device->CreateOffscreenPlainSurface(64, 8, D3DFMT_A1, D3DPOOL_SYSTEMMEM, &s, nullptr),
+                       D3D_OK);
+             ComPtr<IDirect3DSurface9> dst(s);
+             IDirect3DVertexBuffer9* vb = nullptr;
+             EXPECT_EQ(o.device->CreateVertexBuffer(64, 0, 0, D3DPOOL_DEFAULT, &vb, nullptr), D3D_OK);
+             ComPtr<IDirect3DVertexBuffer9> descs(vb);
+             EXPECT_EQ(o.device->CreateVertexBuffer(64, 0, 0, D3DPOOL_DEFAULT, &vb, nullptr), D3D_OK);
+             ComPtr<IDirect3DVertexBuffer9> destinations(vb);
+             return o.device->ComposeRects(src.get(), dst.get(), descs.get(), 1, destinations.get(),
+                                           D3DCOMPOSERECTSOP(0), 0, 0);
          }},
         {"IDirect3DSwapChain9Ex", "GetLastPresentCount", "NULL pLastPresentCount", D3DERR_INVALIDCALL, kBadPointer,
          [](ExObjects& o) { return o.swapChain->GetLastPresentCount(nullptr); }},

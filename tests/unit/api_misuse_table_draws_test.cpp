@@ -475,3 +475,90 @@ TEST(ApiMisuseTable, PatchesAndQueries) {
 }
 
 }  // namespace
+
+namespace {
+
+// Objects of another device: "resources ... are owned by the device that
+// created them" (MS reference, Direct3D Resources); a device refuses
+// another device's objects with D3DERR_INVALIDCALL (and keeps nothing
+// of them bound).
+struct TwoDevices {
+    Objects a;  // the device called
+    Objects b;  // the owner of the objects passed
+};
+
+std::vector<std::function<HRESULT(TwoDevices&)>> ForeignCalls(std::vector<const char*>* names) {
+    std::vector<std::function<HRESULT(TwoDevices&)>> calls;
+    auto add = [&](const char* name, std::function<HRESULT(TwoDevices&)> call) {
+        names->push_back(name);
+        calls.push_back(std::move(call));
+    };
+    add("SetTexture", [](TwoDevices& t) { return t.a.device->SetTexture(0, t.b.texture.get()); });
+    add("SetStreamSource",
+        [](TwoDevices& t) { return t.a.device->SetStreamSource(0, t.b.vertices.get(), 0, sizeof(ScreenVertex)); });
+    add("SetIndices", [](TwoDevices& t) { return t.a.device->SetIndices(t.b.indices.get()); });
+    add("SetRenderTarget", [](TwoDevices& t) { return t.a.device->SetRenderTarget(1, t.b.renderTarget.get()); });
+    add("SetDepthStencilSurface", [](TwoDevices& t) -> HRESULT {
+        IDirect3DSurface9* ds = nullptr;
+        EXPECT_EQ(t.b.device->GetDepthStencilSurface(&ds), D3D_OK);
+        ComPtr<IDirect3DSurface9> depth(ds);
+        return t.a.device->SetDepthStencilSurface(depth.get());
+    });
+    add("SetVertexDeclaration", [](TwoDevices& t) { return t.a.device->SetVertexDeclaration(t.b.declaration.get()); });
+    add("SetVertexShader", [](TwoDevices& t) { return t.a.device->SetVertexShader(t.b.vertexShader.get()); });
+    add("SetPixelShader", [](TwoDevices& t) { return t.a.device->SetPixelShader(t.b.pixelShader.get()); });
+    add("UpdateSurface", [](TwoDevices& t) {
+        return t.a.device->UpdateSurface(t.b.plain.get(), nullptr, t.a.renderTarget.get(), nullptr);
+    });
+    add("UpdateTexture",
+        [](TwoDevices& t) { return t.a.device->UpdateTexture(t.b.systemTexture.get(), t.a.defaultTexture.get()); });
+    add("GetRenderTargetData",
+        [](TwoDevices& t) { return t.a.device->GetRenderTargetData(t.b.renderTarget.get(), t.a.plain.get()); });
+    add("StretchRect", [](TwoDevices& t) {
+        return t.a.device->StretchRect(t.b.renderTarget.get(), nullptr, t.a.renderTarget.get(), nullptr,
+                                       D3DTEXF_NONE);
+    });
+    add("ColorFill", [](TwoDevices& t) { return t.a.device->ColorFill(t.b.renderTarget.get(), nullptr, 0); });
+    add("GetFrontBufferData", [](TwoDevices& t) { return t.a.device->GetFrontBufferData(0, t.b.plain.get()); });
+    add("SetCursorProperties", [](TwoDevices& t) -> HRESULT {
+        IDirect3DSurface9* s = nullptr;
+        EXPECT_EQ(t.b.device->CreateOffscreenPlainSurface(16, 16, D3DFMT_A8R8G8B8, D3DPOOL_SCRATCH, &s, nullptr),
+                  D3D_OK);
+        ComPtr<IDirect3DSurface9> bitmap(s);
+        return t.a.device->SetCursorProperties(0, 0, bitmap.get());
+    });
+    add("ProcessVertices", [](TwoDevices& t) -> HRESULT {
+        EXPECT_EQ(t.a.device->SetFVF(D3DFVF_XYZ), D3D_OK);
+        IDirect3DVertexBuffer9* src = nullptr;
+        EXPECT_EQ(t.a.device->CreateVertexBuffer(3 * 12, 0, D3DFVF_XYZ, D3DPOOL_SYSTEMMEM, &src, nullptr), D3D_OK);
+        ComPtr<IDirect3DVertexBuffer9> source(src);
+        EXPECT_EQ(t.a.device->SetStreamSource(0, source.get(), 0, 12), D3D_OK);
+        IDirect3DVertexBuffer9* dst = nullptr;
+        EXPECT_EQ(t.b.device->CreateVertexBuffer(3 * 16, 0, D3DFVF_XYZRHW, D3DPOOL_SYSTEMMEM, &dst, nullptr), D3D_OK);
+        ComPtr<IDirect3DVertexBuffer9> destination(dst);
+        return t.a.device->ProcessVertices(0, 0, 3, destination.get(), nullptr, 0);
+    });
+    return calls;
+}
+
+TEST(ApiMisuseTable, ObjectsOfAnotherDevice) {
+    TwoDevices t;
+    std::vector<const char*> names;
+    const auto calls = ForeignCalls(&names);
+    for (size_t i = 0; i < calls.size(); ++i) {
+        SCOPED_TRACE(std::string("IDirect3DDevice9::") + names[i] +
+                     " (an object of another device; MS reference Direct3D Resources: a device's objects)");
+        EXPECT_EQ(calls[i](t), D3DERR_INVALIDCALL);
+    }
+    // Nothing of device b stayed bound on a.
+    IDirect3DBaseTexture9* texture = nullptr;
+    EXPECT_EQ(t.a.device->GetTexture(0, &texture), D3D_OK);
+    EXPECT_EQ(texture, nullptr);
+    if (texture) texture->Release();
+    ExpectObjectsUsable(t.a);
+    ExpectDeviceRenders(t.a.device);
+    ExpectObjectsUsable(t.b);
+    ExpectDeviceRenders(t.b.device);
+}
+
+}  // namespace

@@ -500,6 +500,26 @@ std::vector<Row> TextureRows() {
              EXPECT_EQ(now, 1u);  // clamped to the last level
              return HRESULT(previous);
          }},
+        {t, "AddDirtyRect", "a rect outside the texture", D3DERR_INVALIDCALL,
+         "MS reference AddDirtyRect: D3DERR_INVALIDCALL (the rectangle lies in the top level)",
+         [](Objects& o) {
+             const RECT r = Rect(0, 0, 17, 16);
+             return o.systemTexture->AddDirtyRect(&r);
+         }},
+        {t, "SetPriority", "a D3DPOOL_DEFAULT texture (returns 0: only managed resources have one)", D3D_OK,
+         "MS reference SetPriority: non-managed resources return 0",
+         [](Objects& o) -> HRESULT {
+             const DWORD previous = o.defaultTexture->SetPriority(5);
+             EXPECT_EQ(o.defaultTexture->GetPriority(), 0u);
+             return HRESULT(previous);
+         }},
+        {t, "SetLOD", "a D3DPOOL_DEFAULT texture (returns 0, no effect)", D3D_OK,
+         "MS reference SetLOD: only managed textures have a LOD",
+         [](Objects& o) -> HRESULT {
+             const DWORD previous = o.defaultTexture->SetLOD(1);
+             EXPECT_EQ(o.defaultTexture->GetLOD(), 0u);
+             return HRESULT(previous);
+         }},
         {c, "GetLevelDesc", "Level 1 (1 level)", D3DERR_INVALIDCALL, "as IDirect3DTexture9::GetLevelDesc",
          [](Objects& o) {
              D3DSURFACE_DESC desc;
@@ -573,6 +593,12 @@ std::vector<Row> TextureRows() {
          }},
         {v, "UnlockBox", "Level 1", D3DERR_INVALIDCALL, "as GetLevelDesc",
          [](Objects& o) { return o.volumeTexture->UnlockBox(1); }},
+        {v, "AddDirtyBox", "a box outside the volume (Back 5 > Depth 4)", D3DERR_INVALIDCALL,
+         "MS reference AddDirtyBox: D3DERR_INVALIDCALL",
+         [](Objects& o) {
+             const D3DBOX b = {0, 0, 8, 8, 0, 5};
+             return o.volumeTexture->AddDirtyBox(&b);
+         }},
         {v, "UnlockBox", "a level not locked", D3DERR_INVALIDCALL, "MS reference UnlockBox",
          [](Objects& o) { return o.volumeTexture->UnlockBox(0); }},
     };
