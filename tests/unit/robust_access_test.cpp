@@ -417,6 +417,39 @@ TEST_F(RobustAccessTest, PixelShaderSamplerOfTheWrongTypeReadsAsUnbound) {
     ASSERT_EQ(device->SetTexture(0, nullptr), D3D_OK);
 }
 
+// The same rule for vs_3_0 vertex texture fetch: texldl through a dcl_2d
+// vertex sampler reads a 2D texture and reads a cube or volume texture as
+// unbound (0, 0, 0, 1). The colour goes to the pixels through ps_3_0.
+TEST_F(RobustAccessTest, VertexShaderSamplerOfTheWrongTypeReadsAsUnbound) {
+    ShaderTokens vs(D3DVS_VERSION(3, 0));
+    vs.Op(D3DSIO_DCL, {DclUsage(D3DDECLUSAGE_POSITION), Dst(D3DSPR_INPUT, 0)});
+    vs.Op(D3DSIO_DCL, {DclUsage(D3DDECLUSAGE_POSITION), Dst(D3DSPR_OUTPUT, 0)});
+    vs.Op(D3DSIO_DCL, {DclUsage(D3DDECLUSAGE_COLOR), Dst(D3DSPR_OUTPUT, 1)});
+    vs.Op(D3DSIO_DCL, {DclSampler(D3DSTT_2D), Dst(D3DSPR_SAMPLER, 0)});
+    vs.Op(D3DSIO_MOV, {Dst(D3DSPR_OUTPUT, 0), Src(D3DSPR_INPUT, 0)});
+    vs.Op(D3DSIO_MOV, {Dst(D3DSPR_TEMP, 0), Src(D3DSPR_CONST, 0)});
+    vs.Op(D3DSIO_TEXLDL, {Dst(D3DSPR_TEMP, 1), Src(D3DSPR_TEMP, 0), Src(D3DSPR_SAMPLER, 0)});
+    vs.Op(D3DSIO_MOV, {Dst(D3DSPR_OUTPUT, 1), Src(D3DSPR_TEMP, 1)});
+    ComPtr<IDirect3DVertexShader9> vertexShader = VertexShader(vs);
+    ShaderTokens ps(D3DPS_VERSION(3, 0));
+    ps.Op(D3DSIO_DCL, {DclUsage(D3DDECLUSAGE_COLOR), Dst(D3DSPR_INPUT, 0)});
+    ps.Op(D3DSIO_MOV, {Dst(D3DSPR_COLOROUT, 0), Src(D3DSPR_INPUT, 0)});
+    ComPtr<IDirect3DPixelShader9> pixelShader = PixelShader(ps);
+    const float c0[4] = {0.5f, 0.5f, 0.5f, 0.0f};  // (u, v, w, lod 0)
+    ASSERT_EQ(device->SetVertexShaderConstantF(0, c0, 1), D3D_OK);
+    ASSERT_EQ(device->SetPixelShader(pixelShader.get()), D3D_OK);
+    for (D3DRESOURCETYPE type : {D3DRTYPE_TEXTURE, D3DRTYPE_CUBETEXTURE, D3DRTYPE_VOLUMETEXTURE}) {
+        SCOPED_TRACE(testing::Message() << "texture type " << type);
+        ComPtr<IDirect3DBaseTexture9> texture = SolidTexture(type, kGreen);
+        ASSERT_EQ(device->SetTexture(D3DVERTEXTEXTURESAMPLER0, texture.get()), D3D_OK);
+        ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET, kBlue, 1.0f, 0), D3D_OK);
+        DrawFullScreenWithShader(device, vertexShader.get());
+        EXPECT_EQ(PixelAfterScene(32, 24), type == D3DRTYPE_TEXTURE ? kGreen : D3DCOLOR(0xFF000000));
+        ASSERT_EQ(device->BeginScene(), D3D_OK);
+    }
+    ASSERT_EQ(device->SetTexture(D3DVERTEXTEXTURESAMPLER0, nullptr), D3D_OK);
+}
+
 // And a sampler with no texture at all reads (0, 0, 0, 1) (the rule the
 // mismatch follows; shader_program.h).
 TEST_F(RobustAccessTest, PixelShaderSamplerWithNoTextureReads0001) {
