@@ -7,6 +7,7 @@
 #include "misuse_table.h"
 
 #include <climits>
+#include <limits>
 #include <cstring>
 #include <vector>
 
@@ -639,6 +640,63 @@ TEST(RobustStateValues, TextureStageAndSamplerStatesOutsideTheirEnumsDrawSafely)
             EXPECT_EQ(device->EndScene(), D3D_OK);
         }
         ASSERT_EQ(device->SetSamplerState(0, D3DSAMPLERSTATETYPE(type), saved), D3D_OK);
+    }
+    ExpectObjectsUsable(o);
+    ExpectDeviceRenders(device);
+}
+
+}  // namespace
+
+namespace {
+
+// Vertices with extreme coordinates (NaN, infinities, FLT_MAX, 1e30, rhw 0
+// or negative) in every primitive type, pre-transformed and through the
+// fixed-function transform: the draws succeed and write nothing outside
+// the render target (what they draw is not specified; NaN vertices give
+// no pixels in soft9). Point sizes take extreme values too.
+TEST(RobustStateValues, ExtremeVertexValuesDrawSafely) {
+    Objects o;
+    IDirect3DDevice9* device = o.device;
+    const float inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float big = std::numeric_limits<float>::max();
+    const float values[] = {nan, inf, -inf, big, -big, 1e30f, -1e30f, 0.0f, -0.0f, 1e-30f, 32.0f};
+    const D3DPRIMITIVETYPE types[] = {D3DPT_POINTLIST, D3DPT_LINELIST, D3DPT_LINESTRIP, D3DPT_TRIANGLELIST,
+                                      D3DPT_TRIANGLESTRIP, D3DPT_TRIANGLEFAN};
+    const DWORD pointSizes[] = {0x3F800000 /* 1 */, 0x7F7FFFFF /* FLT_MAX */, 0x4F000000 /* 2^31 */};
+    ASSERT_EQ(device->SetRenderState(D3DRS_POINTSIZE_MAX, 0x7F7FFFFF), D3D_OK);
+    for (DWORD pointSize : pointSizes) {
+        ASSERT_EQ(device->SetRenderState(D3DRS_POINTSIZE, pointSize), D3D_OK);
+        for (BOOL sprites : {FALSE, TRUE}) {
+            ASSERT_EQ(device->SetRenderState(D3DRS_POINTSPRITEENABLE, sprites), D3D_OK);
+            for (float a : values) {
+                for (float b : values) {
+                    // One extreme value per vertex component in turn, the
+                    // rest a plain triangle.
+                    ScreenVertex v[3] = {{0, 0, 0.5f, 1, kRed}, {32, 0, 0.5f, 1, kRed}, {0, 32, 0.5f, 1, kRed}};
+                    v[0].x = a;
+                    v[1].y = b;
+                    v[2].rhw = a;
+                    v[2].z = b;
+                    EXPECT_EQ(device->BeginScene(), D3D_OK);
+                    ASSERT_EQ(device->SetFVF(kScreenFvf), D3D_OK);
+                    for (D3DPRIMITIVETYPE type : types) {
+                        const UINT count = type == D3DPT_POINTLIST ? 3 : type == D3DPT_LINELIST ? 1
+                                           : type == D3DPT_LINESTRIP ? 2 : 1;
+                        EXPECT_EQ(device->DrawPrimitiveUP(type, count, v, sizeof v[0]), D3D_OK);
+                    }
+                    // Untransformed: the same numbers as x, y, z.
+                    const float xyz[9] = {a, 0, 0.5f, 0, b, 0.5f, b, a, a};
+                    ASSERT_EQ(device->SetFVF(D3DFVF_XYZ), D3D_OK);
+                    for (D3DPRIMITIVETYPE type : types) {
+                        const UINT count = type == D3DPT_POINTLIST ? 3 : type == D3DPT_LINELIST ? 1
+                                           : type == D3DPT_LINESTRIP ? 2 : 1;
+                        EXPECT_EQ(device->DrawPrimitiveUP(type, count, xyz, 12), D3D_OK);
+                    }
+                    EXPECT_EQ(device->EndScene(), D3D_OK);
+                }
+            }
+        }
     }
     ExpectObjectsUsable(o);
     ExpectDeviceRenders(device);
