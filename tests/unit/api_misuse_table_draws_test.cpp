@@ -162,6 +162,25 @@ std::vector<Row> DrawRows() {
              BindStreams(o);
              return o.device->DrawPrimitive(D3DPT_TRIANGLELIST, 0, UINT_MAX);
          }},
+        {d, "DrawPrimitive", "the bound vertex buffer locked", D3DERR_INVALIDCALL,
+         "docs/api-behaviour.md Vertex pipeline: a draw reading a locked buffer",
+         [](Objects& o) -> HRESULT {
+             BindStreams(o);
+             void* data = nullptr;
+             EXPECT_EQ(o.vertices->Lock(0, 0, &data, 0), D3D_OK);
+             const HRESULT hr = o.device->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1);
+             EXPECT_EQ(o.vertices->Unlock(), D3D_OK);
+             return hr;
+         }},
+        {d, "DrawIndexedPrimitive", "the bound index buffer locked", D3DERR_INVALIDCALL, "as above",
+         [](Objects& o) -> HRESULT {
+             BindStreams(o);
+             void* data = nullptr;
+             EXPECT_EQ(o.indices->Lock(0, 0, &data, 0), D3D_OK);
+             const HRESULT hr = o.device->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, 3, 0, 1);
+             EXPECT_EQ(o.indices->Unlock(), D3D_OK);
+             return hr;
+         }},
         {d, "DrawIndexedPrimitive", "no index buffer bound", D3DERR_INVALIDCALL,
          "MS reference DrawIndexedPrimitive: needs SetIndices",
          [](Objects& o) -> HRESULT {

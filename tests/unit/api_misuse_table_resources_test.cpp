@@ -80,6 +80,9 @@ std::vector<Row> CreationRows() {
          [](Objects& o) {
              return Texture(o, 8, 8, 2, D3DUSAGE_AUTOGENMIPMAP, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED);
          }},
+        {d, "CreateTexture", "D3DUSAGE_RENDERTARGET with D3DFMT_DXT1", D3DERR_INVALIDCALL,
+         "MS reference CheckDeviceFormat: DXT formats are no render targets",
+         [](Objects& o) { return Texture(o, 8, 8, 1, D3DUSAGE_RENDERTARGET, D3DFMT_DXT1, D3DPOOL_DEFAULT); }},
         {d, "CreateTexture", "undefined usage bit 0x80000000", D3DERR_INVALIDCALL, "MS reference D3DUSAGE",
          [](Objects& o) { return Texture(o, 8, 8, 1, 0x80000000u, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED); }},
         {d, "CreateTexture", "non-NULL pSharedHandle", D3DERR_INVALIDCALL, kSharedHandle,
@@ -273,6 +276,14 @@ std::vector<Row> CopyRows() {
              ComPtr<IDirect3DTexture9> bigger(t);
              return o.device->UpdateTexture(big.get(), bigger.get());
          }},
+        {d, "UpdateTexture", "mismatched formats (X8R8G8B8 into A8R8G8B8)", D3DERR_INVALIDCALL,
+         "MS reference UpdateTexture: both textures of the same format",
+         [](Objects& o) {
+             IDirect3DTexture9* t = nullptr;
+             EXPECT_EQ(o.device->CreateTexture(16, 16, 2, 0, D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM, &t, nullptr), D3D_OK);
+             ComPtr<IDirect3DTexture9> source(t);
+             return o.device->UpdateTexture(source.get(), o.defaultTexture.get());
+         }},
         {d, "GetRenderTargetData", "NULL pDestSurface", D3DERR_INVALIDCALL, kBadPointer,
          [](Objects& o) { return o.device->GetRenderTargetData(o.renderTarget.get(), nullptr); }},
         {d, "GetRenderTargetData", "a D3DPOOL_DEFAULT destination", D3DERR_INVALIDCALL,
@@ -286,6 +297,16 @@ std::vector<Row> CopyRows() {
                        D3D_OK);
              ComPtr<IDirect3DSurface9> small(s);
              return o.device->GetRenderTargetData(o.renderTarget.get(), small.get());
+         }},
+        {d, "GetRenderTargetData", "a multisampled render target", D3DERR_INVALIDCALL,
+         "MS reference GetRenderTargetData: the source cannot be multisampled (resolve it with StretchRect)",
+         [](Objects& o) -> HRESULT {
+             IDirect3DSurface9* s = nullptr;
+             EXPECT_EQ(o.device->CreateRenderTarget(64, 48, D3DFMT_A8R8G8B8, D3DMULTISAMPLE_4_SAMPLES, 0, FALSE, &s,
+                                                    nullptr),
+                       D3D_OK);
+             ComPtr<IDirect3DSurface9> multisampled(s);
+             return o.device->GetRenderTargetData(multisampled.get(), o.plain.get());
          }},
         {d, "GetRenderTargetData", "a source that is no render target", D3DERR_INVALIDCALL,
          "MS reference GetRenderTargetData: the source is a render target",
