@@ -391,7 +391,7 @@ std::vector<Row> FixedFunctionRows() {
              return o.device->MultiplyTransform(D3DTRANSFORMSTATETYPE(0xFFFFFFFF), &m);
          }},
         {"IDirect3DDevice9", "SetRenderState", "State 0 (no such state)", D3DERR_INVALIDCALL,
-         "MS reference D3DRENDERSTATETYPE / SetRenderState: D3DERR_INVALIDCALL for an invalid parameter",
+         "MS reference D3DRENDERSTATETYPE / SetRenderState: D3DERR_INVALIDCALL for an invalid parameter; Wine: D3D_OK",
          [](Objects& o) { return o.device->SetRenderState(D3DRENDERSTATETYPE(0), 1); }},
         {"IDirect3DDevice9", "SetRenderState", "State 1000", D3DERR_INVALIDCALL, "as above",
          [](Objects& o) { return o.device->SetRenderState(D3DRENDERSTATETYPE(1000), 1); }},
@@ -480,7 +480,7 @@ std::vector<Row> FixedFunctionRows() {
          [](Objects& o) { return o.device->GetCurrentTexturePalette(nullptr); }},
         {"IDirect3DDevice9", "SetSoftwareVertexProcessing", "FALSE on a software vertex processing device",
          D3DERR_INVALIDCALL,
-         "MS reference SetSoftwareVertexProcessing: only mixed devices switch (src/api/device_state.cpp)",
+         "MS reference SetSoftwareVertexProcessing: only mixed devices switch (src/api/device_state.cpp); Wine: D3D_OK",
          [](Objects& o) { return o.device->SetSoftwareVertexProcessing(FALSE); }},
         {"IDirect3DDevice9", "SetNPatchMode", "nSegments NaN (kept, as no N-patches are drawn)", D3D_OK,
          "MS reference SetNPatchMode: segments below 1.0 turn N-patches off; no D3DDEVCAPS_NPATCHES",

@@ -32,7 +32,7 @@ std::vector<Row> VertexInputRows() {
          "MS reference SetStreamSource: StreamNumber below MaxStreams",
          [](Objects& o) { return o.device->SetStreamSource(16, o.vertices.get(), 0, sizeof(ScreenVertex)); }},
         {d, "SetStreamSource", "Stride 512 (MaxStreamStride is 508)", D3DERR_INVALIDCALL,
-         "MS reference D3DCAPS9 MaxStreamStride: the largest stride SetStreamSource takes",
+         "MS reference D3DCAPS9 MaxStreamStride: the largest stride SetStreamSource takes; Wine: D3D_OK",
          [](Objects& o) { return o.device->SetStreamSource(0, o.vertices.get(), 0, 512); }},
         {d, "GetStreamSource", "StreamNumber 16", D3DERR_INVALIDCALL, "as SetStreamSource",
          [](Objects& o) {
@@ -195,7 +195,7 @@ std::vector<Row> DrawRows() {
          }},
         {d, "DrawIndexedPrimitive", "D3DPT_POINTLIST: drawn", D3D_OK,
          "MS reference D3DPRIMITIVETYPE calls POINTLIST 'unsupported for indexed primitives'; soft9 draws "
-         "indexed points, as the D3D9 runtime is reported to (not confirmed on Windows here)",
+         "indexed points, as the D3D9 runtime is reported to (not confirmed on Windows here; Wine: D3D_OK)",
          [](Objects& o) {
              BindStreams(o);
              return o.device->DrawIndexedPrimitive(D3DPT_POINTLIST, 0, 0, 3, 0, 1);
@@ -209,7 +209,8 @@ std::vector<Row> DrawRows() {
         {d, "DrawPrimitiveUP", "NULL pVertexStreamZeroData", D3DERR_INVALIDCALL, kBadPointer,
          [](Objects& o) { return o.device->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, nullptr, sizeof(ScreenVertex)); }},
         {d, "DrawPrimitiveUP", "VertexStreamZeroStride 0: drawn, every vertex the first", D3D_OK,
-         "MS reference DrawPrimitiveUP gives no rule for a stride of 0; robust access: no read past the data",
+         "MS reference DrawPrimitiveUP gives no rule for a stride of 0; robust access: no read past the data; "
+         "Wine: D3DERR_INVALIDCALL",
          [](Objects& o) { return o.device->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, kTriangle, 0); }},
         {d, "DrawPrimitiveUP", "PrimitiveType 0", D3DERR_INVALIDCALL, "MS reference D3DPRIMITIVETYPE",
          [](Objects& o) {

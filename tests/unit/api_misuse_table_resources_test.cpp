@@ -511,7 +511,8 @@ std::vector<Row> TextureRows() {
              return hr;
          }},
         {t, "SetAutoGenFilterType", "D3DTEXF_NONE without AUTOGENMIPMAP: no effect, no failure", D3D_OK,
-         "MS reference SetAutoGenFilterType: no effect and no failure without D3DUSAGE_AUTOGENMIPMAP",
+         "MS reference SetAutoGenFilterType: no effect and no failure without D3DUSAGE_AUTOGENMIPMAP; Wine: "
+         "D3DERR_INVALIDCALL",
          [](Objects& o) { return o.texture->SetAutoGenFilterType(D3DTEXF_NONE); }},
         {t, "SetLOD", "LODNew 100 (past the chain; clamped, returns the old LOD 0)", D3D_OK,
          "MS reference SetLOD: a LOD past the chain is clamped; returns the previous LOD",
@@ -729,7 +730,7 @@ std::vector<Row> SurfaceVolumeBufferRows() {
              return hr;
          }},
         {vb, "Unlock", "not locked", D3DERR_INVALIDCALL,
-         "docs/api-behaviour.md Resources (Buffers: Unlock without a lock)",
+         "docs/api-behaviour.md Resources (Buffers: Unlock without a lock); Wine: D3D_OK",
          [](Objects& o) { return o.vertices->Unlock(); }},
         {vb, "GetDesc", "NULL pDesc", D3DERR_INVALIDCALL, kBadPointer,
          [](Objects& o) { return o.vertices->GetDesc(nullptr); }},
