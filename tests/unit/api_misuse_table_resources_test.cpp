@@ -749,3 +749,68 @@ TEST(ApiMisuseTable, SurfacesVolumesBuffers) {
 }
 
 }  // namespace
+
+namespace {
+
+// Rectangles and points at the ends of LONG: widths (right - left) and
+// ends (point + width) that overflow 32 bits must not wrap into a rectangle
+// that passes the checks. Each call is D3DERR_INVALIDCALL (MS reference:
+// the rectangle lies inside its surface) except where the method clips
+// (Clear's rects, the scissor rect, windowed Present's rects: D3D_OK,
+// nothing outside drawn).
+constexpr LONG kMin = LONG(0x80000000);
+constexpr LONG kMax = LONG(0x7FFFFFFF);
+
+std::vector<RECT> ExtremeRects() {
+    return {Rect(kMin, 0, kMax, 8), Rect(0, kMin, 8, kMax), Rect(kMax, 0, kMin, 8), Rect(kMax - 1, 0, kMax, 8),
+            Rect(-1, -1, 1, 1),     Rect(kMin, kMin, kMin + 8, kMin + 8), Rect(60, 40, kMax, kMax)};
+}
+
+TEST(ApiMisuseTable, ExtremeRectanglesAndPoints) {
+    Objects o;
+    IDirect3DSurface9* bb = nullptr;
+    ASSERT_EQ(o.device->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
+    ComPtr<IDirect3DSurface9> backBuffer(bb);
+    for (const RECT& r : ExtremeRects()) {
+        SCOPED_TRACE(testing::Message() << "rect " << r.left << "," << r.top << "," << r.right << "," << r.bottom);
+        D3DLOCKED_RECT locked;
+        EXPECT_EQ(o.plain->LockRect(&locked, &r, 0), D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.texture->LockRect(0, &locked, &r, 0), D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.cube->LockRect(D3DCUBEMAP_FACE_POSITIVE_X, 0, &locked, &r, 0), D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.device->UpdateSurface(o.plain.get(), &r, o.renderTarget.get(), nullptr), D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.device->StretchRect(o.renderTarget.get(), &r, backBuffer.get(), nullptr, D3DTEXF_NONE),
+                  D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.device->StretchRect(o.renderTarget.get(), nullptr, backBuffer.get(), &r, D3DTEXF_LINEAR),
+                  D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.device->ColorFill(o.renderTarget.get(), &r, 0xFFFFFFFF), D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.systemTexture->AddDirtyRect(&r), D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.cube->AddDirtyRect(D3DCUBEMAP_FACE_POSITIVE_X, &r), D3DERR_INVALIDCALL);
+        // Clipping methods: accepted, clipped to the target.
+        const D3DRECT clearRect = {r.left, r.top, r.right, r.bottom};
+        EXPECT_EQ(o.device->Clear(1, &clearRect, D3DCLEAR_TARGET, 0xFFFFFFFF, 1.0f, 0), D3D_OK);
+        EXPECT_EQ(o.device->Present(&r, &r, nullptr, nullptr), D3D_OK);
+        EXPECT_EQ(o.device->SetScissorRect(&r), D3D_OK);
+        EXPECT_EQ(o.device->SetRenderState(D3DRS_SCISSORTESTENABLE, TRUE), D3D_OK);
+        const ScreenVertex t[3] = {{0, 0, 0.5f, 1, 0xFFFFFFFF}, {64, 0, 0.5f, 1, 0xFFFFFFFF}, {0, 48, 0.5f, 1, 0xFFFFFFFF}};
+        EXPECT_EQ(o.device->SetFVF(kScreenFvf), D3D_OK);
+        EXPECT_EQ(o.device->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, t, sizeof t[0]), D3D_OK);
+        EXPECT_EQ(o.device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xFFFFFFFF, 1.0f, 0), D3D_OK);
+    }
+    for (const POINT& p : {POINT{kMax, 0}, POINT{0, kMax}, POINT{kMin, 0}, POINT{kMax - 4, kMax - 4}}) {
+        SCOPED_TRACE(testing::Message() << "point " << p.x << "," << p.y);
+        const RECT r = Rect(0, 0, 8, 8);
+        EXPECT_EQ(o.device->UpdateSurface(o.plain.get(), &r, o.renderTarget.get(), &p), D3DERR_INVALIDCALL);
+    }
+    for (const D3DBOX& b : {D3DBOX{0, 0, 0xFFFFFFFFu, 8, 0, 4}, D3DBOX{0xFFFFFFFFu, 0, 8, 8, 0, 4},
+                            D3DBOX{0, 0, 8, 8, 0xFFFFFFFFu, 4}, D3DBOX{0, 0, 8, 8, 0, 0xFFFFFFFFu}}) {
+        SCOPED_TRACE(testing::Message() << "box " << b.Left << "," << b.Right << "," << b.Front << "," << b.Back);
+        D3DLOCKED_BOX locked;
+        EXPECT_EQ(o.volume->LockBox(&locked, &b, 0), D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.volumeTexture->LockBox(0, &locked, &b, 0), D3DERR_INVALIDCALL);
+        EXPECT_EQ(o.volumeTexture->AddDirtyBox(&b), D3DERR_INVALIDCALL);
+    }
+    ExpectObjectsUsable(o);
+    ExpectDeviceRenders(o.device);
+}
+
+}  // namespace
