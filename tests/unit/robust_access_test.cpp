@@ -703,3 +703,82 @@ TEST(RobustStateValues, ExtremeVertexValuesDrawSafely) {
 }
 
 }  // namespace
+
+namespace {
+
+// Texture coordinates that are NaN, infinite or huge, under every address
+// mode and filter, on a mipmapped 2D texture, a cube and a volume, in fixed
+// function and through ps_2_0 texld/texldp/texldb: the texel fetch stays
+// inside the texture (ASan) and the draw succeeds. Which texel such a
+// coordinate picks is not specified.
+TEST(RobustStateValues, ExtremeTextureCoordinatesSampleInsideTheTexture) {
+    Objects o;
+    IDirect3DDevice9* device = o.device;
+    const float inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float coords[] = {nan, inf, -inf, 1e30f, -1e30f, 3.4e38f, 16777217.0f, -0.5f};
+    const DWORD addresses[] = {D3DTADDRESS_WRAP, D3DTADDRESS_MIRROR, D3DTADDRESS_CLAMP, D3DTADDRESS_BORDER,
+                               D3DTADDRESS_MIRRORONCE};
+    const DWORD filters[] = {D3DTEXF_POINT, D3DTEXF_LINEAR, D3DTEXF_ANISOTROPIC};
+    IDirect3DBaseTexture9* textures[] = {o.texture.get(), o.cube.get(), o.volumeTexture.get()};
+    // ps_2_0 texld, texldp and texldb of t0 through a sampler of each type.
+    std::vector<ComPtr<IDirect3DPixelShader9>> shaders[3];
+    const D3DSAMPLER_TEXTURE_TYPE samplerTypes[3] = {D3DSTT_2D, D3DSTT_CUBE, D3DSTT_VOLUME};
+    for (int k = 0; k < 3; ++k) {
+        for (DWORD control : {DWORD(0), DWORD(D3DSI_TEXLD_PROJECT), DWORD(D3DSI_TEXLD_BIAS)}) {
+            ShaderTokens ps(D3DPS_VERSION(2, 0));
+            ps.Op(D3DSIO_DCL, {kDclPlain, Dst(D3DSPR_TEXTURE, 0)});
+            ps.Op(D3DSIO_DCL, {DclSampler(samplerTypes[k]), Dst(D3DSPR_SAMPLER, 0)});
+            ps.Op(D3DSIO_TEX | control, {Dst(D3DSPR_TEMP, 0), Src(D3DSPR_TEXTURE, 0), Src(D3DSPR_SAMPLER, 0)});
+            ps.Op(D3DSIO_MOV, {Dst(D3DSPR_COLOROUT, 0), Src(D3DSPR_TEMP, 0)});
+            const std::vector<DWORD> code = ps.Build();
+            IDirect3DPixelShader9* shader = nullptr;
+            EXPECT_EQ(device->CreatePixelShader(code.data(), &shader), D3D_OK);
+            shaders[k].emplace_back(shader);
+        }
+    }
+    struct Vertex {
+        float x, y, z, rhw, u, v, w, q;
+    };
+    ASSERT_EQ(device->SetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1 | D3DFVF_TEXCOORDSIZE4(0)), D3D_OK);
+    ASSERT_EQ(device->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1), D3D_OK);
+    ASSERT_EQ(device->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE), D3D_OK);
+    ASSERT_EQ(device->SetSamplerState(0, D3DSAMP_MIPFILTER, D3DTEXF_LINEAR), D3D_OK);
+    for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(device->SetTexture(0, textures[k]), D3D_OK);
+        for (DWORD address : addresses) {
+            for (DWORD state : {D3DSAMP_ADDRESSU, D3DSAMP_ADDRESSV, D3DSAMP_ADDRESSW})
+                ASSERT_EQ(device->SetSamplerState(0, D3DSAMPLERSTATETYPE(state), address), D3D_OK);
+            for (DWORD filter : filters) {
+                ASSERT_EQ(device->SetSamplerState(0, D3DSAMP_MINFILTER, filter), D3D_OK);
+                ASSERT_EQ(device->SetSamplerState(0, D3DSAMP_MAGFILTER, filter), D3D_OK);
+                for (float c : coords) {
+                    // The extreme value at one corner (derivatives huge or
+                    // NaN too) and everywhere.
+                    const Vertex quad[4] = {{0, 0, 0.5f, 1, c, 0.5f, 0.5f, c},
+                                            {64, 0, 0.5f, 1, 0.5f, c, c, 1},
+                                            {0, 48, 0.5f, 1, c, c, c, c},
+                                            {64, 48, 0.5f, 1, 0.5f, 0.5f, 0.5f, 0}};
+                    EXPECT_EQ(device->BeginScene(), D3D_OK);
+                    EXPECT_EQ(device->SetPixelShader(nullptr), D3D_OK);
+                    EXPECT_EQ(device->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT4 | D3DTTFF_PROJECTED),
+                              D3D_OK);
+                    EXPECT_EQ(device->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof quad[0]), D3D_OK);
+                    EXPECT_EQ(device->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_DISABLE), D3D_OK);
+                    EXPECT_EQ(device->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof quad[0]), D3D_OK);
+                    for (const auto& shader : shaders[k]) {
+                        EXPECT_EQ(device->SetPixelShader(shader.get()), D3D_OK);
+                        EXPECT_EQ(device->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof quad[0]), D3D_OK);
+                    }
+                    EXPECT_EQ(device->EndScene(), D3D_OK);
+                }
+            }
+        }
+    }
+    EXPECT_EQ(device->SetPixelShader(nullptr), D3D_OK);
+    EXPECT_EQ(device->SetTexture(0, nullptr), D3D_OK);
+    ExpectObjectsUsable(o);
+    ExpectDeviceRenders(device);
+}
+
+}  // namespace
