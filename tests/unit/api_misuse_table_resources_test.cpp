@@ -726,7 +726,9 @@ std::vector<Row> SurfaceVolumeBufferRows() {
          [](Objects& o) -> HRESULT {
              void* data = nullptr;
              const HRESULT hr = o.vertices->Lock(1000, 16, &data, 0);
-             if (SUCCEEDED(hr)) EXPECT_EQ(o.vertices->Unlock(), D3D_OK);
+             if (SUCCEEDED(hr)) {
+                 EXPECT_EQ(o.vertices->Unlock(), D3D_OK);
+             }
              return hr;
          }},
         {vb, "Unlock", "not locked", D3DERR_INVALIDCALL,
