@@ -165,6 +165,23 @@ TEST_F(RobustAccessTest, IndicesPastTheVertexBufferDropTheirPrimitiveOnly) {
     EXPECT_EQ(reader.At(36, 4), uint64_t(kBlue));
 }
 
+// Indices inside the buffer but outside MinVertexIndex..+NumVertices: the
+// range is a hint (docs/api-behaviour.md "Draws"), the vertices the indices
+// name are read and triangle B (3, 4, 5) is drawn with NumVertices 3.
+TEST_F(RobustAccessTest, IndicesPastNumVerticesButInsideTheBufferAreDrawn) {
+    ComPtr<IDirect3DVertexBuffer9> vb = Buffer(TwoTriangles(kRed));
+    ComPtr<IDirect3DIndexBuffer9> ib = Indices({0, 1, 2, 3, 4, 5});
+    ASSERT_EQ(device->SetFVF(kScreenFvf), D3D_OK);
+    ASSERT_EQ(device->SetStreamSource(0, vb.get(), 0, sizeof(ScreenVertex)), D3D_OK);
+    ASSERT_EQ(device->SetIndices(ib.get()), D3D_OK);
+    EXPECT_EQ(device->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, 3, 3, 1), D3D_OK);
+    EXPECT_EQ(device->EndScene(), D3D_OK);
+    device_test::RenderTargetReader reader(device, backBuffer.get(), 4);
+    reader.Update();
+    EXPECT_EQ(reader.At(4, 4), uint64_t(kBlue));
+    EXPECT_EQ(reader.At(36, 4), uint64_t(kRed));
+}
+
 // BaseVertexIndex moves every index: 3 + 3 = 6 is past the end, and so is
 // a negative one (0 - 4).
 TEST_F(RobustAccessTest, BaseVertexIndexPastEitherEndDrawsNothing) {
