@@ -95,6 +95,17 @@ void ResetForReuse(PixelPipelineSetup* setup) {
 
 }  // namespace
 
+bool TextureFitsSampler(const ShaderInterface& program, unsigned sampler, const TextureBase& texture) {
+    if (!program.version.AtLeast(2, 0) || sampler >= 16) return true;
+    const D3DRESOURCETYPE type = texture.Spec().type;
+    switch (program.samplerTypes[sampler]) {
+    case D3DSTT_2D: return type == D3DRTYPE_TEXTURE;
+    case D3DSTT_CUBE: return type == D3DRTYPE_CUBETEXTURE;
+    case D3DSTT_VOLUME: return type == D3DRTYPE_VOLUMETEXTURE;
+    default: return false;
+    }
+}
+
 void BuildSlotSampling(const PixelStateView& state, unsigned slot, StageSampling* sampling) {
     TextureBase& texture = *state.textures[slot];
     DescribeTexture(texture, state.palette, &sampling->texture);
@@ -206,6 +217,7 @@ PixelPipelineSetup* BuildPixelPipelineSetup(const PixelStateView& state, std::sh
         const ShaderInterface& io = InterfaceOf(*state.pixelShader);
         for (unsigned s = 0; s < 16; ++s) {
             if (!((io.samplerMask >> s) & 1u) || !state.textures[s]) continue;
+            if (!TextureFitsSampler(io, s, *state.textures[s])) continue;  // reads as unbound
             BuildSlotSampling(state, s, &setup->shaderSampling[s]);
             shader.samplers[s] = &setup->shaderSampling[s].sampler;
         }
@@ -222,7 +234,12 @@ PixelPipelineSetup* BuildPixelPipelineSetup(const PixelStateView& state, std::sh
     }
     setup->layout.flatVaryings = rs[D3DRS_SHADEMODE] == D3DSHADE_FLAT ? kFlatShadedVaryings : 0;
     setup->lastPixel = rs[D3DRS_LASTPIXEL] != FALSE;
-    setup->fillMode = rs[D3DRS_FILLMODE];
+    // A D3DRS_FILLMODE outside D3DFILLMODE fills solid (the default; D3D9
+    // leaves it undefined). The renderer treats every non-SOLID value as a
+    // conversion to points or lines, and an unknown one converted to
+    // triangles again without end (docs/robustness.md, finding 4).
+    const DWORD fillMode = rs[D3DRS_FILLMODE];
+    setup->fillMode = fillMode == D3DFILL_POINT || fillMode == D3DFILL_WIREFRAME ? fillMode : DWORD(D3DFILL_SOLID);
     setup->antialiasedLines = rs[D3DRS_ANTIALIASEDLINEENABLE] != FALSE;
     setup->pointSprites.spriteEnable = rs[D3DRS_POINTSPRITEENABLE] != FALSE;
     for (unsigned set = 0; set < kMaxTextureCoordinateSets; ++set)
