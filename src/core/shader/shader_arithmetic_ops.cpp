@@ -9,11 +9,16 @@
 namespace soft9 {
 namespace shader_engine {
 
-bool Interpreter::Arithmetic(const IrOp& op, LaneVec4* s, LaneVec4& r, unsigned* mask) {
+bool Interpreter::Arithmetic(const IrOp& op, const Sources& s, LaneVec4& r, unsigned* mask) {
     constexpr unsigned N = kShaderLanes;
     *mask = 0xF;
+    // Components the destination does not write are not computed: Write
+    // copies only op.dst.mask's components of r.
+    const unsigned written = op.dst.mask;
     const auto perComponent = [&](auto f) {
-        for (unsigned c = 0; c < 4; ++c) EachLane(r.c[c], [&](unsigned l) { return f(c, l); });
+        for (unsigned c = 0; c < 4; ++c) {
+            if ((written >> c) & 1) EachLane(r.c[c], [&](unsigned l) { return f(c, l); });
+        }
     };
     const auto scalar = [&](auto f) {
         float v[N];
@@ -124,13 +129,16 @@ bool Interpreter::Arithmetic(const IrOp& op, LaneVec4* s, LaneVec4& r, unsigned*
             r.c[3][l] = s[1].c[3][l];
         }
         return true;
-    case D3DSIO_NRM:
-        for (unsigned l = 0; l < N; ++l) {
-            float f = s[0].c[0][l] * s[0].c[0][l] + s[0].c[1][l] * s[0].c[1][l] + s[0].c[2][l] * s[0].c[2][l];
-            f = f != 0.0f ? 1.0f / std::sqrt(f) : FLT_MAX;
-            for (unsigned c = 0; c < 4; ++c) r.c[c][l] = s[0].c[c][l] * f;
-        }
+    case D3DSIO_NRM: {
+        // f = 1 / sqrt(x x + y y + z z) (FLT_MAX for 0), in passes over the
+        // lanes that vectorize.
+        const LaneVec4& a = s[0];
+        float f[N];
+        for (unsigned l = 0; l < N; ++l) f[l] = a.c[0][l] * a.c[0][l] + a.c[1][l] * a.c[1][l] + a.c[2][l] * a.c[2][l];
+        sm::InverseSqrtOrMax(f);
+        perComponent([&](unsigned c, unsigned l) { return a.c[c][l] * f[l]; });
         return true;
+    }
     case D3DSIO_CRS:
         for (unsigned l = 0; l < N; ++l) {
             const float ax = s[0].c[0][l], ay = s[0].c[1][l], az = s[0].c[2][l];

@@ -58,7 +58,20 @@ bool Interpreter::BoolValue(unsigned n) const {
     return k_.b ? k_.b[n] != 0 : false;
 }
 
-void Interpreter::Load(const IrSource& s, LaneVec4& out) const {
+// Whether a source reads its lane register as it is: no relative index,
+// modifier or swizzle.
+static bool ReadsRegisterAsIs(const IrSource& s) {
+    return s.kind == IrSourceKind::Lane && s.relative == IrRelative::None && s.modifier == D3DSPSM_NONE &&
+           s.swizzle[0] == 0 && s.swizzle[1] == 1 && s.swizzle[2] == 2 && s.swizzle[3] == 3;
+}
+
+const LaneVec4* Interpreter::Load(const IrSource& s, LaneVec4& scratch) const {
+    if (ReadsRegisterAsIs(s)) return &LaneAt(s.index);
+    LoadInto(s, scratch);
+    return &scratch;
+}
+
+void Interpreter::LoadInto(const IrSource& s, LaneVec4& out) const {
     switch (s.kind) {
     case IrSourceKind::Lane:
         if (s.relative == IrRelative::None) {
@@ -280,11 +293,11 @@ void Interpreter::Run() {
             if (op.opcode == D3DSIO_IF) {
                 cond = Condition(op, 0);
             } else {
-                Load(op.src[0], sources[0]);
-                Load(op.src[1], sources[1]);
+                const LaneVec4& a = *Load(op.src[0], sources[0]);
+                const LaneVec4& b = *Load(op.src[1], sources[1]);
                 cond = 0;
                 for (unsigned l = 0; l < kShaderLanes; ++l)
-                    cond |= (sm::Compare(op.controls, sources[0].c[0][l], sources[1].c[0][l]) ? 1u : 0u) << l;
+                    cond |= (sm::Compare(op.controls, a.c[0][l], b.c[0][l]) ? 1u : 0u) << l;
             }
             Frame f;
             f.kind = Frame::If;
@@ -356,11 +369,11 @@ void Interpreter::Run() {
             if (op.opcode == D3DSIO_BREAKP) {
                 leaving &= PredicateLanes(op.src[0]);
             } else if (op.opcode == D3DSIO_BREAKC) {
-                Load(op.src[0], sources[0]);
-                Load(op.src[1], sources[1]);
+                const LaneVec4& a = *Load(op.src[0], sources[0]);
+                const LaneVec4& b = *Load(op.src[1], sources[1]);
                 uint32_t cond = 0;
                 for (unsigned l = 0; l < kShaderLanes; ++l)
-                    cond |= (sm::Compare(op.controls, sources[0].c[0][l], sources[1].c[0][l]) ? 1u : 0u) << l;
+                    cond |= (sm::Compare(op.controls, a.c[0][l], b.c[0][l]) ? 1u : 0u) << l;
                 leaving &= cond;
             }
             if (!leaving) break;
@@ -427,9 +440,11 @@ void Interpreter::Run() {
             bool writes[2] = {false, false};
             for (unsigned k = 0; k < n; ++k) {
                 const IrOp& o = ops[pc + k];
-                for (unsigned s = 0; s < o.sourceCount && s < 5; ++s) Load(o.src[s], sources[s]);
-                writes[k] = IsTextureOp(o.opcode) ? Texture(o, sources, results[k], &masks[k])
-                                                  : Arithmetic(o, sources, results[k], &masks[k]);
+                // Sources an op lacks point at the scratch registers, as before.
+                Sources s = {{&sources[0], &sources[1], &sources[2], &sources[3], &sources[4]}};
+                for (unsigned i = 0; i < o.sourceCount && i < 5; ++i) s.p[i] = Load(o.src[i], sources[i]);
+                writes[k] = IsTextureOp(o.opcode) ? Texture(o, s, results[k], &masks[k])
+                                                  : Arithmetic(o, s, results[k], &masks[k]);
             }
             for (unsigned k = 0; k < n; ++k) {
                 if (writes[k]) Write(ops[pc + k], results[k], masks[k]);

@@ -47,6 +47,15 @@ inline void EachLane(float* out, F f) {
     std::memcpy(out, v, sizeof v);
 }
 
+// The sources of one op: each points at the register itself where the
+// source reads a lane register as it is (no swizzle, modifier or relative
+// index: nothing to copy), at a scratch register holding the loaded value
+// otherwise. s[i].c[c][l] reads like the LaneVec4 it stands for.
+struct Sources {
+    const LaneVec4* p[5];
+    const LaneVec4& operator[](unsigned i) const { return *p[i]; }
+};
+
 class Interpreter {
 public:
     Interpreter(const ShaderProgramData& p, const ShaderConstants& k, const SamplerSetup* const* samplers,
@@ -61,7 +70,10 @@ private:
     void ConstantValue(unsigned n, float out[4]) const;
     const int* IntValue(unsigned n) const;
     bool BoolValue(unsigned n) const;
-    void Load(const IrSource& s, LaneVec4& out) const;
+    // The register a source reads: the lane register itself when it is read
+    // as it is, else `scratch` filled with the swizzled, modified value.
+    const LaneVec4* Load(const IrSource& s, LaneVec4& scratch) const;
+    void LoadInto(const IrSource& s, LaneVec4& out) const;
     void ApplyModifier(const IrSource& s, LaneVec4& out) const;
     uint32_t PredicateLanes(const IrSource& s) const;
     uint32_t WriteLanes(const IrOp& op, unsigned component) const;
@@ -69,8 +81,8 @@ private:
     const LaneVec4& LaneAt(uint16_t slot) const { return slot < p_.laneRegisters ? lanes_[slot] : ZeroRegister(); }
 
     // Ops.
-    bool Arithmetic(const IrOp& op, LaneVec4* s, LaneVec4& r, unsigned* mask);
-    bool Texture(const IrOp& op, LaneVec4* s, LaneVec4& r, unsigned* mask);
+    bool Arithmetic(const IrOp& op, const Sources& s, LaneVec4& r, unsigned* mask);
+    bool Texture(const IrOp& op, const Sources& s, LaneVec4& r, unsigned* mask);
     void Sample(unsigned stage, const LaneVec4& coords, LodInput mode, const float* extra, LaneVec4& out) const;
     void WriteDepth(const float* depth);
     // Vertex shaders have D3DVERTEXTEXTURESAMPLER0-3, pixel shaders s0-s15.

@@ -8,6 +8,9 @@
 #include <cfloat>
 #include <cmath>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace soft9 {
 namespace shader_math {
@@ -54,6 +57,24 @@ inline int RoundToNearest(float x) {
     if (!(r > -1048576.0f)) return -1048576;  // NaN too
     if (r > 1048576.0f) return 1048576;
     return int(r);
+}
+
+// nrm's factor over 16 lanes in place: f = f != 0 ? 1 / sqrt(f) : FLT_MAX.
+// SQRTPS / DIVPS round like the scalar SQRTSS / DIVSS (IEEE, correctly
+// rounded), so this is the scalar formula; the compiler does not vectorize
+// std::sqrt itself (errno).
+inline void InverseSqrtOrMax(float* f) {
+#if defined(__SSE2__)
+    const __m128 one = _mm_set1_ps(1.0f), max = _mm_set1_ps(FLT_MAX), zero = _mm_setzero_ps();
+    for (unsigned l = 0; l < 16; l += 4) {
+        const __m128 v = _mm_loadu_ps(f + l);
+        const __m128 isZero = _mm_cmpeq_ps(v, zero);
+        const __m128 q = _mm_div_ps(one, _mm_sqrt_ps(v));
+        _mm_storeu_ps(f + l, _mm_or_ps(_mm_and_ps(isZero, max), _mm_andnot_ps(isZero, q)));
+    }
+#else
+    for (unsigned l = 0; l < 16; ++l) f[l] = f[l] != 0.0f ? 1.0f / std::sqrt(f[l]) : FLT_MAX;
+#endif
 }
 
 // lit's specular power is clamped to +-127.9961 (the reference's MAXPOWER).

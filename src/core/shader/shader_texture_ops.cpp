@@ -45,7 +45,7 @@ void Interpreter::WriteDepth(const float* depth) {
 
 // Texture ops: r gets the result, *mask the components it defines; false
 // when the op writes no register (texkill, texdepth, texm3x2depth).
-bool Interpreter::Texture(const IrOp& op, LaneVec4* s, LaneVec4& r, unsigned* mask) {
+bool Interpreter::Texture(const IrOp& op, const Sources& s, LaneVec4& r, unsigned* mask) {
     constexpr unsigned N = kShaderLanes;
     const ShaderVersion& v = p_.io.version;
     *mask = 0xF;
@@ -55,15 +55,15 @@ bool Interpreter::Texture(const IrOp& op, LaneVec4* s, LaneVec4& r, unsigned* ma
     switch (op.opcode) {
     case D3DSIO_TEX:
         if (v.pixel && v.major >= 2) {
-            coords = s[0];
             if (op.controls & (D3DSI_TEXLD_PROJECT >> D3DSP_OPCODESPECIFICCONTROL_SHIFT)) {
+                coords = s[0];
                 for (unsigned c = 0; c < 3; ++c)
                     for (unsigned l = 0; l < N; ++l) coords.c[c][l] /= coords.c[3][l];
                 Sample(op.stage, coords, LodInput::Implicit, nullptr, r);
             } else if (op.controls & (D3DSI_TEXLD_BIAS >> D3DSP_OPCODESPECIFICCONTROL_SHIFT)) {
-                Sample(op.stage, coords, LodInput::Bias, coords.c[3], r);
+                Sample(op.stage, s[0], LodInput::Bias, s[0].c[3], r);
             } else {
-                Sample(op.stage, coords, LodInput::Implicit, nullptr, r);
+                Sample(op.stage, s[0], LodInput::Implicit, nullptr, r);
             }
         } else if (v.pixel && v.minor == 4) {
             Sample(op.stage, s[0], LodInput::Implicit, nullptr, r);  // _dz / _dw applied by the load
