@@ -4,6 +4,7 @@
 #include "core/geometry/shader_vertex_stage.h"
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 
 namespace soft9 {
@@ -38,13 +39,14 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
     for (size_t i = 0; i < inputCount; ++i) {
         const int8_t slot = setup.inputVaryings[i];
         LaneVec4& r = inputs[i];
+        if (slot < 0) {
+            std::memset(&r, 0, sizeof r);
+            continue;
+        }
         for (unsigned q = 0; q < 4; ++q) {
             // Lanes of absent quads repeat the last quad (run, never read).
             const QuadInterpolants& quad = quads[std::min(q, count - 1)];
-            for (unsigned c = 0; c < 4; ++c) {
-                for (unsigned p = 0; p < 4; ++p)
-                    r.c[c][q * 4 + p] = slot >= 0 ? quad.varying[slot * 4 + c][p] : 0.0f;
-            }
+            for (unsigned c = 0; c < 4; ++c) std::memcpy(&r.c[c][q * 4], quad.varying[slot * 4 + c], 4 * sizeof(float));
         }
     }
     ShaderBatch& b = *batch;
@@ -60,8 +62,10 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
             b.face[lane] = frontFacing ? 1.0f : -1.0f;
         }
     }
-    for (LaneVec4& color : b.color) {
-        for (auto& component : color.c) std::fill(component, component + kShaderLanes, 0.0f);
+    // Targets the shader does not write read 0 (oC0 then stands in for
+    // them below); the ones it writes are filled by the run.
+    for (unsigned t = 0; t < 4; ++t) {
+        if (!((io.colorOutputs >> t) & 1u)) std::memset(&b.color[t], 0, sizeof b.color[t]);
     }
     b.laneMask = count >= 4 ? 0xFFFFu : (1u << (4 * count)) - 1u;
     b.killed = 0;
@@ -72,19 +76,14 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
         f.coverage &= ~QuadMask((b.killed >> (4 * q)) & 0xFu);
         for (unsigned t = 0; t < std::max(1u, targetCount); ++t) {
             const LaneVec4& color = b.color[((io.colorOutputs >> t) & 1u) ? t : 0];
-            for (unsigned p = 0; p < 4; ++p) {
-                const unsigned lane = q * 4 + p;
-                float r = color.c[0][lane], g = color.c[1][lane], bl = color.c[2][lane], a = color.c[3][lane];
+            float* const out[4] = {f.color[t].r, f.color[t].g, f.color[t].b, f.color[t].a};
+            for (unsigned c = 0; c < 4; ++c) {
+                const float* in = &color.c[c][q * 4];
                 if (setup.saturateColor) {
-                    r = std::clamp(r, 0.0f, 1.0f);
-                    g = std::clamp(g, 0.0f, 1.0f);
-                    bl = std::clamp(bl, 0.0f, 1.0f);
-                    a = std::clamp(a, 0.0f, 1.0f);
+                    for (unsigned p = 0; p < 4; ++p) out[c][p] = std::clamp(in[p], 0.0f, 1.0f);
+                } else {
+                    std::memcpy(out[c], in, 4 * sizeof(float));
                 }
-                f.color[t].r[p] = r;
-                f.color[t].g[p] = g;
-                f.color[t].b[p] = bl;
-                f.color[t].a[p] = a;
             }
         }
         if (io.writesDepth) {

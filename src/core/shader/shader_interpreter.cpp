@@ -279,10 +279,8 @@ void Interpreter::Run() {
     const std::vector<IrOp>& ops = p_.ops;
     exec_ = batch_->laneMask & kAllLanes;
     stack_.clear();
-    // Scratch registers, zeroed once per thread (a source an op lacks reads
-    // what an earlier op left there, never uninitialized memory).
-    thread_local LaneVec4 sources[5] = {};
-    thread_local LaneVec4 results[2] = {};
+    LaneVec4* const sources = sources_;
+    LaneVec4* const results = results_;
     uint32_t pc = 0;
     const uint32_t count = uint32_t(ops.size());
     while (pc < count) {
@@ -462,10 +460,28 @@ void Interpreter::Run() {
 
 void RunShaderProgram(const ShaderProgramData& p, const ShaderConstants& constants,
                       const SamplerSetup* const* samplers, ShaderBatch* batch) {
-    thread_local std::vector<LaneVec4> lanes;
-    thread_local std::vector<shader_engine::Frame> stack;
+    // The thread's lane file, flow-control stack and scratch registers, in
+    // one thread_local (each access to one in a shared library is a call).
+    // The scratch registers are zeroed once per thread (a source an op
+    // lacks reads what an earlier op left there, never uninitialized
+    // memory).
+    struct ThreadState {
+        std::vector<LaneVec4> lanes;
+        std::vector<shader_engine::Frame> stack;
+        LaneVec4 sources[5] = {};
+        LaneVec4 results[2] = {};
+    };
+    thread_local ThreadState state;
+    ThreadState& thread = state;
+    std::vector<LaneVec4>& lanes = thread.lanes;
     if (lanes.size() < p.laneRegisters) lanes.resize(p.laneRegisters);
-    if (p.laneRegisters) std::memset(lanes.data(), 0, sizeof(LaneVec4) * p.laneRegisters);
+    // Registers read before they are written read 0 (only those are
+    // cleared, shader_lane_init.cpp; without inputs, every one).
+    if (p.zeroAllLanes || !batch->inputs) {
+        if (p.laneRegisters) std::memset(lanes.data(), 0, sizeof(LaneVec4) * p.laneRegisters);
+    } else {
+        for (const uint16_t slot : p.zeroSlots) std::memset(&lanes[slot], 0, sizeof(LaneVec4));
+    }
     const ShaderInterface& face = p.io;
     for (size_t i = 0; i < p.inputSlots.size() && batch->inputs; ++i) {
         const unsigned mask = p.inputSlots[i].mask;
@@ -493,7 +509,8 @@ void RunShaderProgram(const ShaderProgramData& p, const ShaderConstants& constan
         if (p.depthSlot >= 0) std::memcpy(lanes[size_t(p.depthSlot)].c[0], batch->depth, sizeof batch->depth);
     }
 
-    shader_engine::Interpreter interpreter(p, constants, samplers, batch, lanes.data(), stack);
+    shader_engine::Interpreter interpreter(p, constants, samplers, batch, lanes.data(), thread.stack, thread.sources,
+                                           thread.results);
     interpreter.Run();
     batch->killed = interpreter.Killed();
 

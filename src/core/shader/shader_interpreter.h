@@ -58,9 +58,11 @@ struct Sources {
 
 class Interpreter {
 public:
+    // sources[5] and results[2] are the thread's scratch registers.
     Interpreter(const ShaderProgramData& p, const ShaderConstants& k, const SamplerSetup* const* samplers,
-                ShaderBatch* batch, LaneVec4* lanes, std::vector<Frame>& stack)
-        : p_(p), k_(k), samplers_(samplers), batch_(batch), lanes_(lanes), stack_(stack) {}
+                ShaderBatch* batch, LaneVec4* lanes, std::vector<Frame>& stack, LaneVec4* sources, LaneVec4* results)
+        : p_(p), k_(k), samplers_(samplers), batch_(batch), lanes_(lanes), stack_(stack), sources_(sources),
+          results_(results) {}
 
     void Run();
     uint32_t Killed() const { return killed_; }
@@ -96,6 +98,8 @@ private:
     ShaderBatch* batch_;
     LaneVec4* lanes_;
     std::vector<Frame>& stack_;
+    LaneVec4* sources_;
+    LaneVec4* results_;
     int a0_[4][kShaderLanes] = {};
     int aL_ = 0;
     uint32_t predicate_[4] = {};

@@ -548,7 +548,9 @@ bool Translator::Run() {
     for (size_t i = 0; i < out_->ops.size(); ++i) {
         if (out_->ops[i].coissue && (i == 0 || out_->ops[i - 1].coissue)) out_->ops[i].coissue = false;
     }
-    return ResolveFlow();
+    if (!ResolveFlow()) return false;
+    ComputeLaneInitialization(out_);
+    return true;
 }
 
 }  // namespace

@@ -142,6 +142,11 @@ struct ShaderProgramData {
     bool ps1x = false;        // value range clamp, constant clamp to [-1, 1]
     bool ps14 = false;
     unsigned maxCallDepth = 0;  // the deepest nesting of calls the program makes
+    // The lane registers a batch clears before it runs (every one when
+    // zeroAllLanes): those the program may read before writing them
+    // (shader_lane_init.cpp).
+    bool zeroAllLanes = true;
+    std::vector<uint16_t> zeroSlots;
 };
 
 constexpr unsigned kMaxFloatConstants = 8192;
@@ -156,6 +161,10 @@ bool TranslateShader(const ParsedShader& shader, ShaderProgramData* out, std::st
 // Fills out->io, the interface (inputs, outputs, samplers) and the io bindings; part
 // of TranslateShader (shader_interface.cpp).
 bool ComputeShaderInterface(const ParsedShader& shader, ShaderProgramData* out, std::string* error);
+
+// Fills zeroAllLanes / zeroSlots from the ops and io bindings; part of
+// TranslateShader (shader_lane_init.cpp).
+void ComputeLaneInitialization(ShaderProgramData* program);
 
 // Runs the program over one batch (shader_interpreter.cpp); RunShader's body.
 void RunShaderProgram(const ShaderProgramData& program, const ShaderConstants& constants,
