@@ -58,19 +58,6 @@ bool Interpreter::BoolValue(unsigned n) const {
     return k_.b ? k_.b[n] != 0 : false;
 }
 
-// Whether a source reads its lane register as it is: no relative index,
-// modifier or swizzle.
-static bool ReadsRegisterAsIs(const IrSource& s) {
-    return s.kind == IrSourceKind::Lane && s.relative == IrRelative::None && s.modifier == D3DSPSM_NONE &&
-           s.swizzle[0] == 0 && s.swizzle[1] == 1 && s.swizzle[2] == 2 && s.swizzle[3] == 3;
-}
-
-const LaneVec4* Interpreter::Load(const IrSource& s, LaneVec4& scratch) const {
-    if (ReadsRegisterAsIs(s)) return &LaneAt(s.index);
-    LoadInto(s, scratch);
-    return &scratch;
-}
-
 void Interpreter::LoadInto(const IrSource& s, LaneVec4& out) const {
     switch (s.kind) {
     case IrSourceKind::Lane:
@@ -171,6 +158,23 @@ void Interpreter::Write(const IrOp& op, LaneVec4& r, unsigned mask) {
     const IrDest& d = op.dst;
     mask &= d.mask;
     if (d.kind == IrDestKind::None || !mask) return;
+    if (d.kind == IrDestKind::Lane && !d.relativeLoop && !op.predicated && !d.shift && !p_.ps1x &&
+        exec_ == kAllLanes && d.index < p_.laneRegisters) {
+        // The usual case: every lane written, at most _sat (applied on the
+        // way into the register rather than in r first: the same values).
+        LaneVec4& reg = lanes_[d.index];
+        for (unsigned c = 0; c < 4; ++c) {
+            if (!(mask & (1u << c))) continue;
+            if (d.saturate) {
+                float v[kShaderLanes];
+                for (unsigned l = 0; l < kShaderLanes; ++l) v[l] = sm::Saturate(r.c[c][l]);
+                std::memcpy(reg.c[c], v, sizeof v);
+            } else {
+                std::memcpy(reg.c[c], r.c[c], sizeof reg.c[c]);
+            }
+        }
+        return;
+    }
     // Result modifiers: ps_1_x shift, the ps_1_x range, _sat.
     for (unsigned c = 0; c < 4; ++c) {
         if (!(mask & (1u << c))) continue;

@@ -56,6 +56,18 @@ struct Sources {
     const LaneVec4& operator[](unsigned i) const { return *p[i]; }
 };
 
+// Whether a source reads its lane register as it is: no relative index,
+// modifier or swizzle (the four swizzle bytes 0, 1, 2, 3).
+inline bool ReadsRegisterAsIs(const IrSource& s) {
+    uint32_t swizzle;
+    std::memcpy(&swizzle, s.swizzle, sizeof swizzle);
+    uint32_t identity;
+    const uint8_t order[4] = {0, 1, 2, 3};
+    std::memcpy(&identity, order, sizeof identity);
+    return s.kind == IrSourceKind::Lane && s.relative == IrRelative::None && s.modifier == D3DSPSM_NONE &&
+           swizzle == identity;
+}
+
 class Interpreter {
 public:
     // sources[5] and results[2] are the thread's scratch registers.
@@ -74,7 +86,11 @@ private:
     bool BoolValue(unsigned n) const;
     // The register a source reads: the lane register itself when it is read
     // as it is, else `scratch` filled with the swizzled, modified value.
-    const LaneVec4* Load(const IrSource& s, LaneVec4& scratch) const;
+    const LaneVec4* Load(const IrSource& s, LaneVec4& scratch) const {
+        if (ReadsRegisterAsIs(s)) return &LaneAt(s.index);
+        LoadInto(s, scratch);
+        return &scratch;
+    }
     void LoadInto(const IrSource& s, LaneVec4& out) const;
     void ApplyModifier(const IrSource& s, LaneVec4& out) const;
     uint32_t PredicateLanes(const IrSource& s) const;
