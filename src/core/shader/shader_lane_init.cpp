@@ -49,9 +49,38 @@ unsigned ResultMask(const IrOp& op) {
     }
 }
 
-unsigned SwizzleReads(const IrSource& s) {
+// The register components source `index` of op reads that can reach what
+// the op writes: the swizzle's entries for the components the op uses
+// (a stale component that only feeds a component nobody writes does not
+// count). All four entries for ops not listed.
+unsigned ComponentsRead(const IrOp& op, unsigned index) {
+    const IrSource& s = op.src[index];
+    unsigned used = 0xF;  // the source components the op uses
+    switch (op.opcode) {
+    case D3DSIO_MOV: case D3DSIO_ADD: case D3DSIO_SUB: case D3DSIO_MUL: case D3DSIO_MAD: case D3DSIO_LRP:
+    case D3DSIO_MIN: case D3DSIO_MAX: case D3DSIO_SLT: case D3DSIO_SGE: case D3DSIO_SGN: case D3DSIO_ABS:
+    case D3DSIO_FRC: case D3DSIO_CMP: case D3DSIO_CND:
+        used = op.dst.mask;  // component c from component c
+        break;
+    case D3DSIO_DP3:
+        used = 0x7;
+        break;
+    case D3DSIO_DP2ADD:
+        used = index < 2 ? 0x3 : 0x8;  // src2: the replicated scalar, read as .w
+        break;
+    case D3DSIO_NRM:
+        used = 0x7 | op.dst.mask;
+        break;
+    case D3DSIO_RCP: case D3DSIO_RSQ: case D3DSIO_EXP: case D3DSIO_LOG: case D3DSIO_LOGP: case D3DSIO_POW:
+        used = 0x8;  // the scalar, read as .w (the last swizzle entry)
+        break;
+    default:
+        break;
+    }
     unsigned read = 0;
-    for (unsigned c = 0; c < 4; ++c) read |= 1u << (s.swizzle[c] & 3);
+    for (unsigned c = 0; c < 4; ++c) {
+        if ((used >> c) & 1) read |= 1u << (s.swizzle[c] & 3);
+    }
     return read;
 }
 
@@ -92,7 +121,7 @@ void ComputeLaneInitialization(ShaderProgramData* p) {
                 const IrSource& src = op.src[s];
                 if (src.kind != IrSourceKind::Lane) continue;
                 if (src.relative != IrRelative::None) return;
-                read(src.index, SwizzleReads(src));
+                read(src.index, ComponentsRead(op, s));
             }
         }
         for (size_t k = i; k < pairEnd; ++k) {
