@@ -266,6 +266,30 @@ void Interpreter::LeaveLanes(uint32_t lanes, Frame::Kind stopAt) {
     }
 }
 
+// Ops that compute each written component c of the result from component
+// c of their sources only, and write no other component of r (nrm reads
+// x, y, z first, then writes).
+static bool IsComponentwise(unsigned opcode) {
+    switch (opcode) {
+    case D3DSIO_ADD: case D3DSIO_SUB: case D3DSIO_MUL: case D3DSIO_MAD: case D3DSIO_LRP: case D3DSIO_MIN:
+    case D3DSIO_MAX: case D3DSIO_SLT: case D3DSIO_SGE: case D3DSIO_SGN: case D3DSIO_ABS: case D3DSIO_FRC:
+    case D3DSIO_CMP: case D3DSIO_CND: case D3DSIO_NRM:
+        return true;
+    default:
+        return false;
+    }
+}
+
+// Whether op may compute straight into its destination register instead of
+// a result that Write copies: a componentwise op (a source that is the
+// destination itself is read at component c before c is written; swizzled
+// sources are copies) writing every lane with no result modifier.
+bool Interpreter::WritesInPlace(const IrOp& op) const {
+    const IrDest& d = op.dst;
+    return d.kind == IrDestKind::Lane && !d.relativeLoop && !op.predicated && !d.shift && !d.saturate && !p_.ps1x &&
+           exec_ == kAllLanes && d.index < p_.laneRegisters && IsComponentwise(op.opcode);
+}
+
 static bool IsTextureOp(unsigned opcode) {
     switch (opcode) {
     case D3DSIO_TEX: case D3DSIO_TEXLDL: case D3DSIO_TEXLDD: case D3DSIO_TEXCOORD: case D3DSIO_TEXKILL:
@@ -437,6 +461,14 @@ void Interpreter::Run() {
             if (!exec_) break;
             // A co-issued pair reads all its sources before either writes.
             const bool pair = pc + 1 < count && ops[pc + 1].coissue;
+            if (!pair && WritesInPlace(op)) {
+                Sources s = {{&sources[0], &sources[1], &sources[2], &sources[3], &sources[4]}};
+                for (unsigned i = 0; i < op.sourceCount && i < 5; ++i) s.p[i] = Load(op.src[i], sources[i]);
+                unsigned mask;
+                Arithmetic(op, s, lanes_[op.dst.index], &mask);
+                ++pc;
+                continue;
+            }
             const unsigned n = pair ? 2 : 1;
             unsigned masks[2] = {0, 0};
             bool writes[2] = {false, false};

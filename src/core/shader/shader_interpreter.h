@@ -96,6 +96,7 @@ private:
     uint32_t PredicateLanes(const IrSource& s) const;
     uint32_t WriteLanes(const IrOp& op, unsigned component) const;
     void Write(const IrOp& op, LaneVec4& r, unsigned mask);
+    bool WritesInPlace(const IrOp& op) const;
     const LaneVec4& LaneAt(uint16_t slot) const { return slot < p_.laneRegisters ? lanes_[slot] : ZeroRegister(); }
 
     // Ops.
