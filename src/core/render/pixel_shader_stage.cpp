@@ -52,21 +52,22 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
     ShaderBatch& b = *batch;
     b.inputs = inputs.data();
     b.outputs = nullptr;
+    // vPos and vFace only for programs that read them (the lane registers
+    // that hold them are read by nothing otherwise).
     for (unsigned q = 0; q < 4; ++q) {
         const unsigned source = std::min(q, count - 1);
-        for (unsigned p = 0; p < 4; ++p) {
-            const unsigned lane = q * 4 + p;
-            b.depth[lane] = quads[source].z[p];
-            b.position[0][lane] = float(quadX[source] + int32_t(p & 1));
-            b.position[1][lane] = float(quadY[source] + int32_t(p >> 1));
-            b.face[lane] = frontFacing ? 1.0f : -1.0f;
+        std::memcpy(&b.depth[q * 4], quads[source].z, 4 * sizeof(float));
+        if (io.readsPosition) {
+            for (unsigned p = 0; p < 4; ++p) {
+                b.position[0][q * 4 + p] = float(quadX[source] + int32_t(p & 1));
+                b.position[1][q * 4 + p] = float(quadY[source] + int32_t(p >> 1));
+            }
         }
     }
-    // Targets the shader does not write read 0 (oC0 then stands in for
-    // them below); the ones it writes are filled by the run.
-    for (unsigned t = 0; t < 4; ++t) {
-        if (!((io.colorOutputs >> t) & 1u)) std::memset(&b.color[t], 0, sizeof b.color[t]);
-    }
+    if (io.readsFace) std::fill(b.face, b.face + kShaderLanes, frontFacing ? 1.0f : -1.0f);
+    // The run fills the targets the shader writes; below, the others read
+    // oC0, which reads 0 when the shader does not write it either.
+    if (!(io.colorOutputs & 1u)) std::memset(&b.color[0], 0, sizeof b.color[0]);
     b.laneMask = count >= 4 ? 0xFFFFu : (1u << (4 * count)) - 1u;
     b.killed = 0;
     RunShader(*setup.program, setup.constants, setup.samplers, &b);
