@@ -462,8 +462,8 @@ void Interpreter::Run() {
             // A co-issued pair reads all its sources before either writes.
             const bool pair = pc + 1 < count && ops[pc + 1].coissue;
             if (!pair && WritesInPlace(op)) {
-                Sources s;
-                for (unsigned i = 0; i < 5; ++i) s.p[i] = i < op.sourceCount ? Load(op.src[i], sources[i]) : &sources[i];
+                Sources s = {{&sources[0], &sources[1], &sources[2], &sources[3], &sources[4]}};
+                for (unsigned i = 0; i < op.sourceCount && i < 5; ++i) s.p[i] = Load(op.src[i], sources[i]);
                 unsigned mask;
                 Arithmetic(op, s, lanes_[op.dst.index], &mask);
                 ++pc;
@@ -475,8 +475,9 @@ void Interpreter::Run() {
             for (unsigned k = 0; k < n; ++k) {
                 const IrOp& o = ops[pc + k];
                 // Sources an op lacks point at the scratch registers, as before.
-                Sources s;
-                for (unsigned i = 0; i < 5; ++i) s.p[i] = i < o.sourceCount ? Load(o.src[i], sources[i]) : &sources[i];
+                // Sources an op lacks point at the scratch registers, as before.
+                Sources s = {{&sources[0], &sources[1], &sources[2], &sources[3], &sources[4]}};
+                for (unsigned i = 0; i < o.sourceCount && i < 5; ++i) s.p[i] = Load(o.src[i], sources[i]);
                 writes[k] = IsTextureOp(o.opcode) ? Texture(o, s, results[k], &masks[k])
                                                   : Arithmetic(o, s, results[k], &masks[k]);
             }
