@@ -513,8 +513,9 @@ void RunShaderProgram(const ShaderProgramData& p, const ShaderConstants& constan
     std::vector<LaneVec4>& lanes = thread.lanes;
     if (lanes.size() < p.laneRegisters) lanes.resize(p.laneRegisters);
     // Registers read before they are written read 0 (only those are
-    // cleared, shader_lane_init.cpp; without inputs, every one).
-    if (p.zeroAllLanes || !batch->inputs) {
+    // cleared, shader_lane_init.cpp; every one without inputs, and in a
+    // partial batch, whose absent lanes then read 0 too, as they always did).
+    if (p.zeroAllLanes || !batch->inputs || (batch->laneMask & shader_engine::kAllLanes) != shader_engine::kAllLanes) {
         if (p.laneRegisters) std::memset(lanes.data(), 0, sizeof(LaneVec4) * p.laneRegisters);
     } else {
         for (const uint16_t slot : p.zeroSlots) std::memset(&lanes[slot], 0, sizeof(LaneVec4));

@@ -7,10 +7,9 @@
 // The analysis follows straight-line code only: programs with flow control,
 // relative lane addressing or the ps_1_x texture-addressing ops (which read
 // texcoord registers implicitly) clear the whole file, as before. Predicated
-// ops count as reading their sources but not as writing. Lanes outside the
-// batch's laneMask keep what an earlier batch left; they are run but never
-// read (their quads or vertices are absent, and no op mixes lanes across
-// quads).
+// ops count as reading their sources but not as writing. The analysis holds
+// for full batches (every lane runs every op); a partial batch clears the
+// whole file (RunShaderProgram), so its absent lanes read 0 as before.
 #include "core/shader/shader_ir.h"
 
 namespace soft9 {
