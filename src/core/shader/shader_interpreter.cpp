@@ -58,7 +58,7 @@ bool Interpreter::BoolValue(unsigned n) const {
     return k_.b ? k_.b[n] != 0 : false;
 }
 
-void Interpreter::Load(const IrSource& s, LaneVec4& out) const {
+void Interpreter::LoadInto(const IrSource& s, LaneVec4& out) const {
     switch (s.kind) {
     case IrSourceKind::Lane:
         if (s.relative == IrRelative::None) {
@@ -158,6 +158,23 @@ void Interpreter::Write(const IrOp& op, LaneVec4& r, unsigned mask) {
     const IrDest& d = op.dst;
     mask &= d.mask;
     if (d.kind == IrDestKind::None || !mask) return;
+    if (d.kind == IrDestKind::Lane && !d.relativeLoop && !op.predicated && !d.shift && !p_.ps1x &&
+        exec_ == kAllLanes && d.index < p_.laneRegisters) {
+        // The usual case: every lane written, at most _sat (applied on the
+        // way into the register rather than in r first: the same values).
+        LaneVec4& reg = lanes_[d.index];
+        for (unsigned c = 0; c < 4; ++c) {
+            if (!(mask & (1u << c))) continue;
+            if (d.saturate) {
+                float v[kShaderLanes];
+                for (unsigned l = 0; l < kShaderLanes; ++l) v[l] = sm::Saturate(r.c[c][l]);
+                std::memcpy(reg.c[c], v, sizeof v);
+            } else {
+                std::memcpy(reg.c[c], r.c[c], sizeof reg.c[c]);
+            }
+        }
+        return;
+    }
     // Result modifiers: ps_1_x shift, the ps_1_x range, _sat.
     for (unsigned c = 0; c < 4; ++c) {
         if (!(mask & (1u << c))) continue;
@@ -249,6 +266,30 @@ void Interpreter::LeaveLanes(uint32_t lanes, Frame::Kind stopAt) {
     }
 }
 
+// Ops that compute each written component c of the result from component
+// c of their sources only, and write no other component of r (nrm reads
+// x, y, z first, then writes).
+static bool IsComponentwise(unsigned opcode) {
+    switch (opcode) {
+    case D3DSIO_ADD: case D3DSIO_SUB: case D3DSIO_MUL: case D3DSIO_MAD: case D3DSIO_LRP: case D3DSIO_MIN:
+    case D3DSIO_MAX: case D3DSIO_SLT: case D3DSIO_SGE: case D3DSIO_SGN: case D3DSIO_ABS: case D3DSIO_FRC:
+    case D3DSIO_CMP: case D3DSIO_CND: case D3DSIO_NRM:
+        return true;
+    default:
+        return false;
+    }
+}
+
+// Whether op may compute straight into its destination register instead of
+// a result that Write copies: a componentwise op (a source that is the
+// destination itself is read at component c before c is written; swizzled
+// sources are copies) writing every lane with no result modifier.
+inline bool Interpreter::WritesInPlace(const IrOp& op) const {
+    const IrDest& d = op.dst;
+    return d.kind == IrDestKind::Lane && !d.relativeLoop && !op.predicated && !d.shift && !d.saturate && !p_.ps1x &&
+           exec_ == kAllLanes && d.index < p_.laneRegisters && IsComponentwise(op.opcode);
+}
+
 static bool IsTextureOp(unsigned opcode) {
     switch (opcode) {
     case D3DSIO_TEX: case D3DSIO_TEXLDL: case D3DSIO_TEXLDD: case D3DSIO_TEXCOORD: case D3DSIO_TEXKILL:
@@ -266,10 +307,8 @@ void Interpreter::Run() {
     const std::vector<IrOp>& ops = p_.ops;
     exec_ = batch_->laneMask & kAllLanes;
     stack_.clear();
-    // Scratch registers, zeroed once per thread (a source an op lacks reads
-    // what an earlier op left there, never uninitialized memory).
-    thread_local LaneVec4 sources[5] = {};
-    thread_local LaneVec4 results[2] = {};
+    LaneVec4* const sources = sources_;
+    LaneVec4* const results = results_;
     uint32_t pc = 0;
     const uint32_t count = uint32_t(ops.size());
     while (pc < count) {
@@ -280,11 +319,11 @@ void Interpreter::Run() {
             if (op.opcode == D3DSIO_IF) {
                 cond = Condition(op, 0);
             } else {
-                Load(op.src[0], sources[0]);
-                Load(op.src[1], sources[1]);
+                const LaneVec4& a = *Load(op.src[0], sources[0]);
+                const LaneVec4& b = *Load(op.src[1], sources[1]);
                 cond = 0;
                 for (unsigned l = 0; l < kShaderLanes; ++l)
-                    cond |= (sm::Compare(op.controls, sources[0].c[0][l], sources[1].c[0][l]) ? 1u : 0u) << l;
+                    cond |= (sm::Compare(op.controls, a.c[0][l], b.c[0][l]) ? 1u : 0u) << l;
             }
             Frame f;
             f.kind = Frame::If;
@@ -356,11 +395,11 @@ void Interpreter::Run() {
             if (op.opcode == D3DSIO_BREAKP) {
                 leaving &= PredicateLanes(op.src[0]);
             } else if (op.opcode == D3DSIO_BREAKC) {
-                Load(op.src[0], sources[0]);
-                Load(op.src[1], sources[1]);
+                const LaneVec4& a = *Load(op.src[0], sources[0]);
+                const LaneVec4& b = *Load(op.src[1], sources[1]);
                 uint32_t cond = 0;
                 for (unsigned l = 0; l < kShaderLanes; ++l)
-                    cond |= (sm::Compare(op.controls, sources[0].c[0][l], sources[1].c[0][l]) ? 1u : 0u) << l;
+                    cond |= (sm::Compare(op.controls, a.c[0][l], b.c[0][l]) ? 1u : 0u) << l;
                 leaving &= cond;
             }
             if (!leaving) break;
@@ -422,14 +461,25 @@ void Interpreter::Run() {
             if (!exec_) break;
             // A co-issued pair reads all its sources before either writes.
             const bool pair = pc + 1 < count && ops[pc + 1].coissue;
+            if (!pair && WritesInPlace(op)) {
+                Sources s = {{&sources[0], &sources[1], &sources[2], &sources[3], &sources[4]}};
+                for (unsigned i = 0; i < op.sourceCount && i < 5; ++i) s.p[i] = Load(op.src[i], sources[i]);
+                unsigned mask;
+                Arithmetic(op, s, lanes_[op.dst.index], &mask);
+                ++pc;
+                continue;
+            }
             const unsigned n = pair ? 2 : 1;
             unsigned masks[2] = {0, 0};
             bool writes[2] = {false, false};
             for (unsigned k = 0; k < n; ++k) {
                 const IrOp& o = ops[pc + k];
-                for (unsigned s = 0; s < o.sourceCount && s < 5; ++s) Load(o.src[s], sources[s]);
-                writes[k] = IsTextureOp(o.opcode) ? Texture(o, sources, results[k], &masks[k])
-                                                  : Arithmetic(o, sources, results[k], &masks[k]);
+                // Sources an op lacks point at the scratch registers, as before.
+                // Sources an op lacks point at the scratch registers, as before.
+                Sources s = {{&sources[0], &sources[1], &sources[2], &sources[3], &sources[4]}};
+                for (unsigned i = 0; i < o.sourceCount && i < 5; ++i) s.p[i] = Load(o.src[i], sources[i]);
+                writes[k] = IsTextureOp(o.opcode) ? Texture(o, s, results[k], &masks[k])
+                                                  : Arithmetic(o, s, results[k], &masks[k]);
             }
             for (unsigned k = 0; k < n; ++k) {
                 if (writes[k]) Write(ops[pc + k], results[k], masks[k]);
@@ -447,10 +497,29 @@ void Interpreter::Run() {
 
 void RunShaderProgram(const ShaderProgramData& p, const ShaderConstants& constants,
                       const SamplerSetup* const* samplers, ShaderBatch* batch) {
-    thread_local std::vector<LaneVec4> lanes;
-    thread_local std::vector<shader_engine::Frame> stack;
+    // The thread's lane file, flow-control stack and scratch registers, in
+    // one thread_local (each access to one in a shared library is a call).
+    // The scratch registers are zeroed once per thread (a source an op
+    // lacks reads what an earlier op left there, never uninitialized
+    // memory).
+    struct ThreadState {
+        std::vector<LaneVec4> lanes;
+        std::vector<shader_engine::Frame> stack;
+        LaneVec4 sources[5] = {};
+        LaneVec4 results[2] = {};
+    };
+    thread_local ThreadState state;
+    ThreadState& thread = state;
+    std::vector<LaneVec4>& lanes = thread.lanes;
     if (lanes.size() < p.laneRegisters) lanes.resize(p.laneRegisters);
-    if (p.laneRegisters) std::memset(lanes.data(), 0, sizeof(LaneVec4) * p.laneRegisters);
+    // Registers read before they are written read 0 (only those are
+    // cleared, shader_lane_init.cpp; every one without inputs, and in a
+    // partial batch, whose absent lanes then read 0 too, as they always did).
+    if (p.zeroAllLanes || !batch->inputs || (batch->laneMask & shader_engine::kAllLanes) != shader_engine::kAllLanes) {
+        if (p.laneRegisters) std::memset(lanes.data(), 0, sizeof(LaneVec4) * p.laneRegisters);
+    } else {
+        for (const uint16_t slot : p.zeroSlots) std::memset(&lanes[slot], 0, sizeof(LaneVec4));
+    }
     const ShaderInterface& face = p.io;
     for (size_t i = 0; i < p.inputSlots.size() && batch->inputs; ++i) {
         const unsigned mask = p.inputSlots[i].mask;
@@ -478,7 +547,8 @@ void RunShaderProgram(const ShaderProgramData& p, const ShaderConstants& constan
         if (p.depthSlot >= 0) std::memcpy(lanes[size_t(p.depthSlot)].c[0], batch->depth, sizeof batch->depth);
     }
 
-    shader_engine::Interpreter interpreter(p, constants, samplers, batch, lanes.data(), stack);
+    shader_engine::Interpreter interpreter(p, constants, samplers, batch, lanes.data(), thread.stack, thread.sources,
+                                           thread.results);
     interpreter.Run();
     batch->killed = interpreter.Killed();
 

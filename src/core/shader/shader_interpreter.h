@@ -47,11 +47,34 @@ inline void EachLane(float* out, F f) {
     std::memcpy(out, v, sizeof v);
 }
 
+// The sources of one op: each points at the register itself where the
+// source reads a lane register as it is (no swizzle, modifier or relative
+// index: nothing to copy), at a scratch register holding the loaded value
+// otherwise. s[i].c[c][l] reads like the LaneVec4 it stands for.
+struct Sources {
+    const LaneVec4* p[5];
+    const LaneVec4& operator[](unsigned i) const { return *p[i]; }
+};
+
+// Whether a source reads its lane register as it is: no relative index,
+// modifier or swizzle (the four swizzle bytes 0, 1, 2, 3).
+inline bool ReadsRegisterAsIs(const IrSource& s) {
+    uint32_t swizzle;
+    std::memcpy(&swizzle, s.swizzle, sizeof swizzle);
+    uint32_t identity;
+    const uint8_t order[4] = {0, 1, 2, 3};
+    std::memcpy(&identity, order, sizeof identity);
+    return s.kind == IrSourceKind::Lane && s.relative == IrRelative::None && s.modifier == D3DSPSM_NONE &&
+           swizzle == identity;
+}
+
 class Interpreter {
 public:
+    // sources[5] and results[2] are the thread's scratch registers.
     Interpreter(const ShaderProgramData& p, const ShaderConstants& k, const SamplerSetup* const* samplers,
-                ShaderBatch* batch, LaneVec4* lanes, std::vector<Frame>& stack)
-        : p_(p), k_(k), samplers_(samplers), batch_(batch), lanes_(lanes), stack_(stack) {}
+                ShaderBatch* batch, LaneVec4* lanes, std::vector<Frame>& stack, LaneVec4* sources, LaneVec4* results)
+        : p_(p), k_(k), samplers_(samplers), batch_(batch), lanes_(lanes), stack_(stack), sources_(sources),
+          results_(results) {}
 
     void Run();
     uint32_t Killed() const { return killed_; }
@@ -61,16 +84,24 @@ private:
     void ConstantValue(unsigned n, float out[4]) const;
     const int* IntValue(unsigned n) const;
     bool BoolValue(unsigned n) const;
-    void Load(const IrSource& s, LaneVec4& out) const;
+    // The register a source reads: the lane register itself when it is read
+    // as it is, else `scratch` filled with the swizzled, modified value.
+    const LaneVec4* Load(const IrSource& s, LaneVec4& scratch) const {
+        if (ReadsRegisterAsIs(s)) return &LaneAt(s.index);
+        LoadInto(s, scratch);
+        return &scratch;
+    }
+    void LoadInto(const IrSource& s, LaneVec4& out) const;
     void ApplyModifier(const IrSource& s, LaneVec4& out) const;
     uint32_t PredicateLanes(const IrSource& s) const;
     uint32_t WriteLanes(const IrOp& op, unsigned component) const;
     void Write(const IrOp& op, LaneVec4& r, unsigned mask);
+    bool WritesInPlace(const IrOp& op) const;
     const LaneVec4& LaneAt(uint16_t slot) const { return slot < p_.laneRegisters ? lanes_[slot] : ZeroRegister(); }
 
     // Ops.
-    bool Arithmetic(const IrOp& op, LaneVec4* s, LaneVec4& r, unsigned* mask);
-    bool Texture(const IrOp& op, LaneVec4* s, LaneVec4& r, unsigned* mask);
+    bool Arithmetic(const IrOp& op, const Sources& s, LaneVec4& r, unsigned* mask);
+    bool Texture(const IrOp& op, const Sources& s, LaneVec4& r, unsigned* mask);
     void Sample(unsigned stage, const LaneVec4& coords, LodInput mode, const float* extra, LaneVec4& out) const;
     void WriteDepth(const float* depth);
     // Vertex shaders have D3DVERTEXTEXTURESAMPLER0-3, pixel shaders s0-s15.
@@ -84,6 +115,8 @@ private:
     ShaderBatch* batch_;
     LaneVec4* lanes_;
     std::vector<Frame>& stack_;
+    LaneVec4* sources_;
+    LaneVec4* results_;
     int a0_[4][kShaderLanes] = {};
     int aL_ = 0;
     uint32_t predicate_[4] = {};
