@@ -218,7 +218,21 @@ TextureBase* TextureBase::OfLevel(const Surface& surface, UINT* face, UINT* leve
     return nullptr;
 }
 
+DecodedShadow* TextureBase::SamplingShadow() {
+    if (!DecodedShadow::Shadows(spec_.format)) return nullptr;
+    if (spec_.usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) return nullptr;
+    if (spec_.pool != D3DPOOL_DEFAULT && spec_.pool != D3DPOOL_MANAGED) return nullptr;
+    for (UINT face = 0; face < Faces(); ++face) {
+        for (UINT level = 0; level < spec_.levels; ++level) {
+            if (IsLevelLocked(face, level)) return nullptr;
+        }
+    }
+    return &shadow_;
+}
+
+// Every caller has just written level 0 (an unlock, UpdateTexture, a copy).
 void TextureBase::RegenerateIfAutoGen() {
+    NoteContentChanged();
     if (!spec_.autoGen) return;
     const bool point = autoGenFilter_ == D3DTEXF_POINT;
     for (UINT face = 0; face < Faces(); ++face) {
@@ -229,6 +243,7 @@ void TextureBase::RegenerateIfAutoGen() {
 }
 
 void TextureBase::AddDirty(UINT face, const D3DBOX* box) {
+    NoteContentChanged();  // AddDirtyRect and every copy into a level
     if (face >= Faces()) return;
     Dirty& dirty = dirty_[face];
     if (!box) {

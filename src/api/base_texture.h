@@ -13,6 +13,7 @@
 #include "api/com_object.h"
 #include "api/device_resource.h"
 #include "core/format/format_info.h"
+#include "core/texture/decoded_shadow.h"
 
 #include <d3d9.h>
 
@@ -95,6 +96,17 @@ public:
         subLevelsStale_ = false;
     }
 
+    // ---- the decoded copy sampling reads (core/texture/decoded_shadow.h) ----
+    // Every write to the texture's memory calls this: locks of any level
+    // (whatever the flags), dirty regions (which every device copy into a
+    // level records), mipmap generation, UpdateTexture.
+    void NoteContentChanged() { shadow_.NoteContentChanged(); }
+    // The shadow draw setup may sample, or nullptr: for formats sampled
+    // directly, textures a draw can write (RENDERTARGET, DEPTHSTENCIL),
+    // those outside DEFAULT and MANAGED, and while a level is locked (the
+    // lock's writes are still to come).
+    DecodedShadow* SamplingShadow();
+
     // The texture behind a level surface, with the face and level it is, or
     // nullptr for surfaces that are no texture level.
     static TextureBase* OfLevel(const class Surface& surface, UINT* face, UINT* level);
@@ -118,6 +130,7 @@ private:
     DWORD lod_ = 0;
     D3DTEXTUREFILTERTYPE autoGenFilter_;
     Dirty dirty_[6];
+    DecodedShadow shadow_;
     PrivateDataStore privateData_;
     ResourcePriority priority_;
 };

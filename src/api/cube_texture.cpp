@@ -79,6 +79,7 @@ LevelMemory CubeTexture::Level(UINT face, UINT level) { return SurfaceLevelMemor
 bool CubeTexture::IsLevelLocked(UINT face, UINT level) const { return LevelSurface(face, level)->IsLocked(); }
 
 void CubeTexture::LevelLocked(Surface& level, const RECT* rect, DWORD flags) {
+    NoteContentChanged();  // any level, any flags: the application may write
     for (UINT face = 0; face < 6; ++face) {
         if (&level != LevelSurface(face, 0)) continue;
         const D3DBOX box = rect ? BoxFromRect(*rect) : D3DBOX{};

@@ -326,6 +326,7 @@ HRESULT STDMETHODCALLTYPE Device::UpdateTexture(IDirect3DBaseTexture9* pSourceTe
         }
     }
     src->ClearDirty();
+    dst->NoteContentChanged();
     dst->RegenerateIfAutoGen();
     return D3D_OK;
 }

@@ -23,6 +23,7 @@ void DescribeTexture(TextureBase& texture, const PALETTEENTRY* palette, TextureV
     view->type = TypeOf(spec.type);
     view->levelCount = std::min<unsigned>(spec.levels, TextureView::kMaxLevels);
     view->palette = palette;
+    view->shadow = texture.SamplingShadow();
     for (UINT face = 0; face < texture.Faces() && face < TextureView::kMaxFaces; ++face) {
         for (unsigned level = 0; level < view->levelCount; ++level) {
             const LevelMemory memory = texture.Level(face, level);

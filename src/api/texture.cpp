@@ -131,6 +131,7 @@ LevelMemory Texture::Level(UINT /*face*/, UINT level) { return SurfaceLevelMemor
 bool Texture::IsLevelLocked(UINT /*face*/, UINT level) const { return levels_[level]->IsLocked(); }
 
 void Texture::LevelLocked(Surface& level, const RECT* rect, DWORD flags) {
+    NoteContentChanged();  // any level, any flags: the application may write
     if (&level != levels_[0].Get()) return;
     const D3DBOX box = rect ? BoxFromRect(*rect) : D3DBOX{};
     try {

@@ -104,6 +104,7 @@ LevelMemory VolumeTexture::Level(UINT /*face*/, UINT level) {
 bool VolumeTexture::IsLevelLocked(UINT /*face*/, UINT level) const { return levels_[level]->IsLocked(); }
 
 void VolumeTexture::VolumeLocked(Volume& volume, const D3DBOX* box, DWORD flags) {
+    NoteContentChanged();  // any level, any flags: the application may write
     if (&volume != levels_[0].get()) return;
     try {
         NoteTopLevelLock(0, 0, box, flags);

@@ -312,6 +312,7 @@ SampleQuadRoutine PickSampleQuadRoutine(TextureType type, TexelFetchKind fetch) 
     switch (fetch) {
         case TexelFetchKind::A8R8G8B8: return PickForType<texel_fetch::A8R8G8B8>(type);
         case TexelFetchKind::X8R8G8B8: return PickForType<texel_fetch::X8R8G8B8>(type);
+        case TexelFetchKind::Float4: return PickForType<texel_fetch::Float4Texels>(type);
         default: return PickForType<texel_fetch::Decoded>(type);
     }
 }

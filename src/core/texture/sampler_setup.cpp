@@ -1,6 +1,7 @@
 #include "core/texture/sampler_setup.h"
 
 #include "core/format/format_info.h"
+#include "core/texture/decoded_shadow.h"
 #include "core/texture/sample_quad.h"
 #include "core/texture/srgb.h"
 
@@ -95,6 +96,13 @@ bool BuildSamplerSetup(const TextureView& texture, const SamplerStates& states, 
         s.fetch = TexelFetchKind::A8R8G8B8;
     } else if (texture.format == D3DFMT_X8R8G8B8) {
         s.fetch = TexelFetchKind::X8R8G8B8;
+    } else if (const TextureView* decoded = texture.shadow ? texture.shadow->Acquire(texture) : nullptr) {
+        // The same texels, decoded once (decoded_shadow.h).
+        s.texture = decoded;
+        const bool bytes = decoded->format == D3DFMT_A8R8G8B8;
+        s.fetch = bytes ? TexelFetchKind::A8R8G8B8 : TexelFetchKind::Float4;
+        s.blockWidth = s.blockHeight = 1;
+        s.bytesPerBlock = bytes ? 4 : unsigned(sizeof(Float4));
     } else {
         s.fetch = TexelFetchKind::Decoded;
     }

@@ -74,12 +74,14 @@ using SampleQuadRoutine = void (*)(const SamplerSetup& setup, const float* u, co
                                    LodInput lodInput, const float* lod, Float4* out);
 
 // How a texel is read from memory: the 32-bit BGRA formats that dominate
-// games have their own loop; every other format goes through DecodeBlock.
-enum class TexelFetchKind : uint8_t { A8R8G8B8, X8R8G8B8, Decoded };
+// games have their own loop, and so do the decoded shadows of the other
+// formats (decoded_shadow.h: A8R8G8B8 or Float4 texels); what has no shadow
+// goes through DecodeBlock per tap.
+enum class TexelFetchKind : uint8_t { A8R8G8B8, X8R8G8B8, Float4, Decoded };
 
 struct SamplerSetup {
     bool valid = false;
-    const TextureView* texture = nullptr;
+    const TextureView* texture = nullptr;  // the levels sampled: the bound texture or its decoded shadow
     AddressMode address[3] = {AddressMode::Wrap, AddressMode::Wrap, AddressMode::Wrap};
     bool anyBorder = false;  // an axis the texture type uses is in BORDER mode
     Float4 borderColor = {0, 0, 0, 0};
@@ -105,7 +107,10 @@ struct SamplerSetup {
 };
 
 // Builds the setup of `texture` (which must outlive it) under `states`.
-// Returns setup.valid.
+// Returns setup.valid. A texture whose format has no direct fetch and that
+// offers a decoded shadow (TextureView::shadow) is sampled from the shadow,
+// brought up to date here: call it on the thread that sets up the draw,
+// before workers sample.
 bool BuildSamplerSetup(const TextureView& texture, const SamplerStates& states, SamplerSetup* setup);
 
 }  // namespace soft9

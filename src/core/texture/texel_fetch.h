@@ -41,6 +41,23 @@ struct X8R8G8B8 {
     }
 };
 
+// A decoded shadow's Float4 texels (decoded_shadow.h; the layout of
+// D3DFMT_A32B32G32R32F), sRGB-decoded here as Decoded does after DecodeBlock.
+struct Float4Texels {
+    bool srgb;
+    explicit Float4Texels(const SamplerSetup& s) : srgb(s.srgb) {}
+    Float4 Load(const uint8_t* base, size_t rowPitch, size_t slicePitch, int x, int y, int z) {
+        Float4 t;
+        std::memcpy(&t, base + size_t(z) * slicePitch + size_t(y) * rowPitch + size_t(x) * sizeof(Float4), sizeof t);
+        if (srgb) {
+            t.r = SrgbToLinear(t.r);
+            t.g = SrgbToLinear(t.g);
+            t.b = SrgbToLinear(t.b);
+        }
+        return t;
+    }
+};
+
 // Every other format: DecodeBlock on the texel's block (one texel, a 4x4
 // DXT block or a 2x1 YUV macro-pixel), the last block kept.
 struct Decoded {

@@ -19,6 +19,8 @@
 
 namespace soft9 {
 
+class DecodedShadow;  // decoded_shadow.h
+
 enum class TextureType : uint8_t { Texture2D, Cube, Volume };
 
 struct TextureLevelView {
@@ -38,6 +40,10 @@ struct TextureView {
     unsigned levelCount = 0;
     TextureLevelView levels[kMaxFaces][kMaxLevels] = {};  // [face][level]
     const PALETTEENTRY* palette = nullptr;                // 256 entries, required for P8/A8P8
+    // The texture resource's decoded copy, where it offers one (not for
+    // textures a draw can write): BuildSamplerSetup samples it instead of
+    // the levels above for formats without a direct fetch.
+    DecodedShadow* shadow = nullptr;
 };
 
 }  // namespace soft9
