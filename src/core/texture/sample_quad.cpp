@@ -6,10 +6,12 @@
 #include "core/texture/sample_quad.h"
 
 #include "core/texture/cube_face.h"
+#include "core/texture/sample_simd.h"
 #include "core/texture/texel_fetch.h"
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace soft9 {
 namespace {
@@ -22,7 +24,13 @@ struct PassCoords {
 };
 
 inline Float4 Lerp(const Float4& x, const Float4& y, float f) {
+#if SOFT9_SAMPLE_SIMD
+    Float4 out;
+    _mm_storeu_ps(&out.r, sample_simd::Lerp(_mm_loadu_ps(&x.r), _mm_loadu_ps(&y.r), _mm_set1_ps(f)));
+    return out;
+#else
     return {x.r + f * (y.r - x.r), x.g + f * (y.g - x.g), x.b + f * (y.b - x.b), x.a + f * (y.a - x.a)};
+#endif
 }
 
 template <TextureType Type>
@@ -46,10 +54,134 @@ void PrepareCoords(const float* u, const float* v, const float* w, PassCoords* p
     }
 }
 
+#if SOFT9_SAMPLE_SIMD
+// The linear pass of 2-D textures without BORDER in SSE2 (sample_simd.h):
+// the four lanes' address arithmetic at once (WRAP and CLAMP; the other
+// modes through address_modes.h), then per lane the four taps as channel
+// vectors and the nested lerps of LevelPassFor in the same order.
+
+// Texel policies: Taps reads (x0, y0), (x1, y0), (x0, y1), (x1, y1) as
+// channel vectors in a fixed order, Finish turns a blend of them into
+// (r, g, b, a).
+struct UnormByteTexels {  // A8R8G8B8 and X8R8G8B8 without sRGB: byte / 255
+    uint32_t orMask;      // 0xff000000 for X8R8G8B8 (alpha 1)
+    void Taps(const uint8_t* row0, const uint8_t* row1, int x0, int x1, __m128 t[4]) const {
+        using sample_simd::Load32;
+        sample_simd::UnormTexels(Load32(row0 + size_t(x0) * 4), Load32(row0 + size_t(x1) * 4),
+                                 Load32(row1 + size_t(x0) * 4), Load32(row1 + size_t(x1) * 4), orMask, t);
+    }
+    static __m128 Finish(__m128 v) { return sample_simd::BgraToRgba(v); }
+};
+
+struct TableByteTexels {  // the same with sRGB: the sampler's byte tables
+    const float* color;
+    const float* alpha;
+    bool opaque;
+    __m128 One(uint32_t p) const {
+        return _mm_setr_ps(color[p & 0xff], color[(p >> 8) & 0xff], color[(p >> 16) & 0xff],
+                           opaque ? 1.0f : alpha[p >> 24]);
+    }
+    void Taps(const uint8_t* row0, const uint8_t* row1, int x0, int x1, __m128 t[4]) const {
+        using sample_simd::Load32;
+        t[0] = One(Load32(row0 + size_t(x0) * 4));
+        t[1] = One(Load32(row0 + size_t(x1) * 4));
+        t[2] = One(Load32(row1 + size_t(x0) * 4));
+        t[3] = One(Load32(row1 + size_t(x1) * 4));
+    }
+    static __m128 Finish(__m128 v) { return sample_simd::BgraToRgba(v); }
+};
+
+struct FloatTexels {  // a Float4 shadow without sRGB
+    static __m128 One(const uint8_t* p) { return _mm_loadu_ps(reinterpret_cast<const float*>(p)); }
+    void Taps(const uint8_t* row0, const uint8_t* row1, int x0, int x1, __m128 t[4]) const {
+        t[0] = One(row0 + size_t(x0) * sizeof(Float4));
+        t[1] = One(row0 + size_t(x1) * sizeof(Float4));
+        t[2] = One(row1 + size_t(x0) * sizeof(Float4));
+        t[3] = One(row1 + size_t(x1) * sizeof(Float4));
+    }
+    static __m128 Finish(__m128 v) { return v; }
+};
+
+inline void LinearAxis4(AddressMode mode, const float c[4], const int size[4], int i0[4], int i1[4], float frac[4]) {
+    if (mode == AddressMode::Wrap) {
+        sample_simd::LinearAxisWrapOrClamp<true>(c, size, i0, i1, frac);
+    } else if (mode == AddressMode::Clamp) {
+        sample_simd::LinearAxisWrapOrClamp<false>(c, size, i0, i1, frac);
+    } else {
+        uint8_t in0[4], in1[4];  // all inside: no BORDER here
+        AddressLinearAxis(mode, c, size, i0, i1, frac, in0, in1);
+    }
+}
+
+template <class Texels>
+void LinearPass2D(const SamplerSetup& s, const int level[4], const PassCoords& pc, const Texels& texels,
+                  Float4 out[4]) {
+    const TextureView& view = *s.texture;
+    const TextureLevelView* lv[4];
+    int size[2][4];
+    if (level[0] == level[1] && level[0] == level[2] && level[0] == level[3]) {
+        // One level for the quad (any LOD from the quad's derivatives).
+        const TextureLevelView* one = &view.levels[0][level[0]];
+        const int w = int(std::max(one->width, 1u)), h = int(std::max(one->height, 1u));
+        for (int l = 0; l < 4; ++l) {
+            lv[l] = one;
+            size[0][l] = w;
+            size[1][l] = h;
+        }
+    } else {
+        for (int l = 0; l < 4; ++l) {
+            lv[l] = &view.levels[0][level[l]];
+            size[0][l] = int(std::max(lv[l]->width, 1u));
+            size[1][l] = int(std::max(lv[l]->height, 1u));
+        }
+    }
+    int x0[4], x1[4], y0[4], y1[4];
+    float fx[4], fy[4];
+    LinearAxis4(s.address[0], pc.c[0], size[0], x0, x1, fx);
+    LinearAxis4(s.address[1], pc.c[1], size[1], y0, y1, fy);
+    for (int l = 0; l < 4; ++l) {
+        const uint8_t* row0 = lv[l]->data + size_t(y0[l]) * lv[l]->rowPitch;
+        const uint8_t* row1 = lv[l]->data + size_t(y1[l]) * lv[l]->rowPitch;
+        __m128 t[4];
+        texels.Taps(row0, row1, x0[l], x1[l], t);
+        const __m128 f = _mm_set1_ps(fx[l]);
+        const __m128 plane =
+            sample_simd::Lerp(sample_simd::Lerp(t[0], t[1], f), sample_simd::Lerp(t[2], t[3], f), _mm_set1_ps(fy[l]));
+        _mm_storeu_ps(&out[l].r, Texels::Finish(plane));
+    }
+}
+
+// Whether the SSE2 pass took the level pass (false: the scalar one runs).
+template <class Fetcher>
+bool LinearPass2DSimd(const SamplerSetup& s, const int level[4], const PassCoords& pc, Float4 out[4]) {
+    if constexpr (std::is_same_v<Fetcher, texel_fetch::Float4Texels>) {
+        if (s.srgb) return false;
+        LinearPass2D(s, level, pc, FloatTexels{}, out);
+        return true;
+    } else if constexpr (std::is_same_v<Fetcher, texel_fetch::A8R8G8B8> ||
+                         std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>) {
+        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+        if (s.srgb) {
+            LinearPass2D(s, level, pc, TableByteTexels{s.colorTable, s.alphaTable, opaque}, out);
+        } else {
+            LinearPass2D(s, level, pc, UnormByteTexels{opaque ? 0xff000000u : 0u}, out);
+        }
+        return true;
+    } else {
+        return false;
+    }
+}
+#endif
+
 // One filter over one level per lane (level[l] of face[l]). kBorder: some
 // axis is in BORDER mode, so taps may read the border color.
 template <class Fetcher, TextureType Type, bool kBorder>
 void LevelPassFor(const SamplerSetup& s, FilterKind filter, const int level[4], const PassCoords& pc, Float4 out[4]) {
+#if SOFT9_SAMPLE_SIMD
+    if constexpr (Type == TextureType::Texture2D && !kBorder) {
+        if (filter == FilterKind::Linear && LinearPass2DSimd<Fetcher>(s, level, pc, out)) return;
+    }
+#endif
     constexpr int kD = kDims<Type>;
     const TextureView& view = *s.texture;
     const uint8_t* base[4];
@@ -161,6 +293,31 @@ struct LevelPlan {
 };
 
 LevelPlan PlanLevels(const SamplerSetup& s, const float lambda[4], const float levelLambda[4]) {
+#if SOFT9_SAMPLE_SIMD
+    if (s.mip == MipMode::Linear) {
+        // The scalar loop below for MIPFILTER LINEAR, four lanes at once.
+        using sample_simd::Select;
+        LevelPlan p;
+        const __m128 minify = _mm_cmpgt_ps(_mm_loadu_ps(lambda), _mm_setzero_ps());  // NaN magnifies
+        const __m128 lc = sample_simd::ClampRange(_mm_loadu_ps(levelLambda), float(s.firstLevel),
+                                                  float(s.lastLevel));
+        const __m128i first = _mm_set1_epi32(int(s.firstLevel)), last = _mm_set1_epi32(int(s.lastLevel));
+        const __m128i l0 = _mm_cvttps_epi32(lc);  // lc >= 0: truncation is floor
+        __m128i l1 = _mm_add_epi32(l0, _mm_set1_epi32(1));
+        l1 = Select(_mm_cmpgt_epi32(l1, last), last, l1);  // std::min(l0 + 1, last)
+        const __m128 frac = _mm_andnot_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(l1, l0)), _mm_sub_ps(lc, _mm_cvtepi32_ps(l0)));
+        const __m128i minifyInt = _mm_castps_si128(minify);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(p.level0), Select(minifyInt, l0, first));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(p.level1), Select(minifyInt, l1, first));
+        _mm_storeu_ps(p.mipFrac, _mm_and_ps(minify, frac));
+        const int bits = _mm_movemask_ps(minify);
+        p.magnify[0] = !(bits & 1);
+        p.magnify[1] = !(bits & 2);
+        p.magnify[2] = !(bits & 4);
+        p.magnify[3] = !(bits & 8);
+        return p;
+    }
+#endif
     LevelPlan p{};
     const float first = float(s.firstLevel), last = float(s.lastLevel);
     for (int l = 0; l < 4; ++l) {
@@ -227,11 +384,22 @@ struct Sampler {
         if (!blend) return;
         Float4 second[4];
         Level(filter, plan.level1, second);
+#if SOFT9_SAMPLE_SIMD
+        // As below: lanes with frac 0 keep level0's texel (a lerp by 0
+        // would not, were level1's texel infinite or NaN).
+        for (int l = 0; l < 4; ++l) {
+            const __m128 f = _mm_set1_ps(plan.mipFrac[l]);
+            const __m128 x = _mm_loadu_ps(&out[l].r);
+            const __m128 blended = sample_simd::Lerp(x, _mm_loadu_ps(&second[l].r), f);
+            _mm_storeu_ps(&out[l].r, sample_simd::Select(_mm_cmpgt_ps(f, _mm_setzero_ps()), blended, x));
+        }
+#else
         for (int l = 0; l < 4; ++l) {
             const float f = plan.mipFrac[l];
             if (!(f > 0.0f)) continue;
             out[l] = Lerp(out[l], second[l], f);
         }
+#endif
     }
 };
 
