@@ -46,7 +46,7 @@ TEST(TextureSamplingExact, UnormByteIsTheCorrectlyRoundedQuotient) {
 
 struct Reference {
     const TestTexture* texture;
-    unsigned levelWidth[2], levelHeight[2];
+    unsigned levelWidth[4], levelHeight[4];
     bool wrap[2];
     bool srgb, opaque;
 
@@ -167,6 +167,49 @@ TEST(TextureSamplingExact, TrilinearEqualsTheDefinitionBitForBit) {
         for (int l = 0; l < 4; ++l) {
             const Float4 want = Reference::Lerp(ref.Bilinear(0, u[l], v[l]), ref.Bilinear(1, u[l], v[l]), lod[l]);
             EXPECT_TRUE(SameBits(out[l], want)) << "lane " << l << " lod " << lod[l];
+        }
+    }
+}
+
+// Trilinear with the quad's own LOD (texld and the fixed-function stages):
+// lambda = 0.5 log2 of the larger squared texel-space derivative length
+// (lane 1 - lane 0 along x, lane 2 - lane 0 along y, times the level-0
+// size), the same for all four lanes.
+TEST(TextureSamplingExact, TrilinearFromTheQuadFootprintBitForBit) {
+    Random random{4242};
+    TestTexture t(D3DFMT_A8R8G8B8, TextureType::Texture2D, 8, 8, 1, 4, 4);
+    for (unsigned level = 0; level < 4; ++level) FillRandom(t, level, 8 >> level, 8 >> level, random);
+    SamplerStates states;
+    states.magFilter = states.minFilter = states.mipFilter = D3DTEXF_LINEAR;
+    const SamplerSetup s = MakeSampler(t.view(), states);
+    const Reference ref{&t, {8, 4, 2, 1}, {8, 4, 2, 1}, {true, true}, false, false};
+    for (int trial = 0; trial < 300; ++trial) {
+        const float u0 = random.Coordinate(-2.0f, 2.0f), v0 = random.Coordinate(-2.0f, 2.0f);
+        const float d = random.Coordinate(0.05f, 0.9f), e = d * random.Coordinate(0.2f, 1.0f);
+        float u[4], v[4], w[4] = {0, 0, 0, 0};
+        for (int l = 0; l < 4; ++l) {
+            u[l] = u0 + float(l & 1) * d;
+            v[l] = v0 + float(l >> 1) * e;
+        }
+        const float dux = (u[1] - u[0]) * 8.0f, dvx = (v[1] - v[0]) * 8.0f;
+        const float duy = (u[2] - u[0]) * 8.0f, dvy = (v[2] - v[0]) * 8.0f;
+        const float lengthX2 = 0.0f + dux * dux + dvx * dvx, lengthY2 = 0.0f + duy * duy + dvy * dvy;
+        const float lambda = 0.5f * std::log2(std::max(lengthX2, lengthY2));
+        Float4 out[4];
+        SampleQuad(s, u, v, w, out);
+        for (int l = 0; l < 4; ++l) {
+            Float4 want;
+            if (!(lambda > 0.0f)) {
+                want = ref.Bilinear(0, u[l], v[l]);
+            } else {
+                const float lc = std::min(lambda, 3.0f);
+                const unsigned l0 = unsigned(lc), l1 = std::min(l0 + 1, 3u);
+                want = ref.Bilinear(l0, u[l], v[l]);
+                if (l1 != l0 && lc - float(l0) > 0.0f) {
+                    want = Reference::Lerp(want, ref.Bilinear(l1, u[l], v[l]), lc - float(l0));
+                }
+            }
+            EXPECT_TRUE(SameBits(out[l], want)) << "lane " << l << " lambda " << lambda;
         }
     }
 }

@@ -102,7 +102,7 @@ struct FloatTexels {  // a Float4 shadow without sRGB
     static __m128 Finish(__m128 v) { return v; }
 };
 
-inline void LinearAxis4(AddressMode mode, const float c[4], const int size[4], int i0[4], int i1[4], float frac[4]) {
+[[gnu::always_inline]] inline void LinearAxis4(AddressMode mode, const float c[4], const int size[4], int i0[4], int i1[4], float frac[4]) {
     if (mode == AddressMode::Wrap) {
         sample_simd::LinearAxisWrapOrClamp<true>(c, size, i0, i1, frac);
     } else if (mode == AddressMode::Clamp) {
@@ -403,9 +403,112 @@ struct Sampler {
     }
 };
 
+#if SOFT9_SAMPLE_SIMD
+// One level of a 2-D texture for the whole quad, linear, in SSE2: the
+// blends before Finish (the texel policy's channel order).
+template <class Texels>
+[[gnu::always_inline]] inline void UniformLinearLevel2D(const SamplerSetup& s, unsigned level, const float* u, const float* v,
+                          const Texels& texels, __m128 out[4]) {
+    const TextureLevelView& lv = s.texture->levels[0][level];
+    const int w = int(std::max(lv.width, 1u)), h = int(std::max(lv.height, 1u));
+    const int widths[4] = {w, w, w, w}, heights[4] = {h, h, h, h};
+    int x0[4], x1[4], y0[4], y1[4];
+    float fx[4], fy[4];
+    LinearAxis4(s.address[0], u, widths, x0, x1, fx);
+    LinearAxis4(s.address[1], v, heights, y0, y1, fy);
+    for (int l = 0; l < 4; ++l) {
+        const uint8_t* row0 = lv.data + size_t(y0[l]) * lv.rowPitch;
+        const uint8_t* row1 = lv.data + size_t(y1[l]) * lv.rowPitch;
+        __m128 t[4];
+        texels.Taps(row0, row1, x0[l], x1[l], t);
+        const __m128 f = _mm_set1_ps(fx[l]);
+        out[l] =
+            sample_simd::Lerp(sample_simd::Lerp(t[0], t[1], f), sample_simd::Lerp(t[2], t[3], f), _mm_set1_ps(fy[l]));
+    }
+}
+
+// Both levels of the quad's plan, blended, stored as (r, g, b, a).
+template <class Texels>
+void UniformTrilinear2D(const SamplerSetup& s, unsigned level0, unsigned level1, float frac, const float* u,
+                        const float* v, const Texels& texels, Float4* out) {
+    __m128 a[4];
+    UniformLinearLevel2D(s, level0, u, v, texels, a);
+    if (frac > 0.0f) {
+        __m128 b[4];
+        UniformLinearLevel2D(s, level1, u, v, texels, b);
+        const __m128 f = _mm_set1_ps(frac);
+        for (int l = 0; l < 4; ++l) a[l] = sample_simd::Lerp(a[l], b[l], f);
+    }
+    for (int l = 0; l < 4; ++l) _mm_storeu_ps(&out[l].r, Texels::Finish(a[l]));
+}
+
+// SampleQuadImpl below for the common case of 2-D textures sampled with
+// the quad's own LOD (texld, fixed function), LINEAR MIN and MAG filters,
+// no BORDER and no anisotropy: every lane then has the quad's lambda, so the
+// level plan is one lane's (PlanLevels' arithmetic, once) and each level
+// pass reads one level. The same operations as the general path, so the
+// same bits. False: not this case (the general path runs).
+template <class Fetcher>
+bool SampleQuadUniform2D(const SamplerSetup& s, const float* u, const float* v, const float* w, Float4* out) {
+    constexpr bool kBytes =
+        std::is_same_v<Fetcher, texel_fetch::A8R8G8B8> || std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+    constexpr bool kFloats = std::is_same_v<Fetcher, texel_fetch::Float4Texels>;
+    if constexpr (!kBytes && !kFloats) {
+        return false;
+    } else {
+        if (s.anyBorder || s.anisotropy > 1 || s.magFilter != FilterKind::Linear ||
+            s.minFilter != FilterKind::Linear || (kFloats && s.srgb)) {
+            return false;
+        }
+        float lambda = 1.0f;  // !needsLod: one level, lambda cannot matter
+        if (s.needsLod) {
+            const Footprint f = QuadFootprint<TextureType::Texture2D>(s, u, v, w, 0);
+            const float major2 = std::max(f.lengthX2, f.lengthY2);
+            const float quadLambda = 0.5f * std::log2(major2);
+            lambda = quadLambda + s.lodBias + 0.0f;
+        }
+        // PlanLevels for one lane.
+        unsigned level0 = s.firstLevel, level1 = s.firstLevel;
+        float frac = 0.0f;
+        if (lambda > 0.0f && s.mip != MipMode::None) {
+            float lc = lambda;
+            const float first = float(s.firstLevel), last = float(s.lastLevel);
+            lc = lc >= first ? lc : first;
+            lc = lc <= last ? lc : last;
+            if (s.mip == MipMode::Point) {
+                level0 = level1 = unsigned(std::min(int(lc + 0.5f), int(s.lastLevel)));
+            } else {
+                const int l0 = int(lc);
+                const int l1 = std::min(l0 + 1, int(s.lastLevel));
+                level0 = unsigned(l0);
+                level1 = unsigned(l1);
+                frac = l1 == l0 ? 0.0f : lc - float(l0);
+            }
+        }
+        if constexpr (kFloats) {
+            UniformTrilinear2D(s, level0, level1, frac, u, v, FloatTexels{}, out);
+        } else {
+            constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+            if (s.srgb) {
+                UniformTrilinear2D(s, level0, level1, frac, u, v, TableByteTexels{s.colorTable, s.alphaTable, opaque},
+                                   out);
+            } else {
+                UniformTrilinear2D(s, level0, level1, frac, u, v, UnormByteTexels{opaque ? 0xff000000u : 0u}, out);
+            }
+        }
+        return true;
+    }
+}
+#endif
+
 template <class Fetcher, TextureType Type>
 void SampleQuadImpl(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
                     const float* lod, Float4* out) {
+#if SOFT9_SAMPLE_SIMD
+    if constexpr (Type == TextureType::Texture2D) {
+        if (lodInput == LodInput::Implicit && SampleQuadUniform2D<Fetcher>(s, u, v, w, out)) return;
+    }
+#endif
     PassCoords centre;
     PrepareCoords<Type>(u, v, w, &centre);
 

@@ -44,6 +44,12 @@ inline __m128 Floor(__m128 x) {
     return Select(small, floored, x);
 }
 
+// Floor for |x| < 2^23 (no NaN): FloorFast without its range test.
+inline __m128 FloorSmall(__m128 x) {
+    const __m128 t = _mm_cvtepi32_ps(_mm_cvttps_epi32(x));
+    return _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, x), _mm_set1_ps(1.0f)));
+}
+
 // c >= lo ? c : lo, then c <= hi ? c : hi (NaN -> lo).
 inline __m128 ClampRange(__m128 c, float lo, float hi) {
     const __m128 l = _mm_set1_ps(lo), h = _mm_set1_ps(hi);
@@ -57,24 +63,26 @@ inline __m128i ClampIndex(__m128i i, __m128i last) {
     return Select(_mm_cmpgt_epi32(i, last), last, i);
 }
 
-// Address<WRAP>: i < 0: i += n; i >= n: i -= n; then the clamp (n == 1 with
-// i == -1 or 2).
+// Address<WRAP>: i < 0: i += n; i >= n: i -= n. Its final clamp (for
+// n == 1 with i == -1 or 2) is left out: after Reduce, T = c * n - 0.5 lies
+// in [-0.5, n - 0.5] (c in [0, 1], and c * n <= n in float too), so i0 is
+// in [-1, n - 1] and i1 = i0 + 1 in [0, n], both in [0, n - 1] once wrapped.
 inline __m128i WrapIndex(__m128i i, __m128i n, __m128i last) {
     i = _mm_add_epi32(i, _mm_and_si128(_mm_cmplt_epi32(i, _mm_setzero_si128()), n));
-    i = _mm_sub_epi32(i, _mm_and_si128(_mm_cmpgt_epi32(i, last), n));
-    return ClampIndex(i, last);
+    return _mm_sub_epi32(i, _mm_and_si128(_mm_cmpgt_epi32(i, last), n));
 }
 
 // LinearAxis of address_modes.h for WRAP (kWrap) or CLAMP: T = Reduce(c) *
 // n - 0.5, i0 = floor(T) and i0 + 1 addressed, frac = T - floor(T).
+// (T stays within +-2^16 after Reduce, so its floor needs no range test.)
 template <bool kWrap>
-inline void LinearAxisWrapOrClamp(const float c[4], const int size[4], int i0[4], int i1[4], float frac[4]) {
+[[gnu::always_inline]] inline void LinearAxisWrapOrClamp(const float c[4], const int size[4], int i0[4], int i1[4], float frac[4]) {
     const __m128i n = _mm_loadu_si128(reinterpret_cast<const __m128i*>(size));
     const __m128i last = _mm_sub_epi32(n, _mm_set1_epi32(1));
     __m128 x = _mm_loadu_ps(c);
     x = kWrap ? ClampRange(_mm_sub_ps(x, Floor(x)), 0.0f, 1.0f) : ClampRange(x, -1.0f, 2.0f);
     const __m128 t = _mm_sub_ps(_mm_mul_ps(x, _mm_cvtepi32_ps(n)), _mm_set1_ps(0.5f));
-    const __m128 f = Floor(t);
+    const __m128 f = FloorSmall(t);
     _mm_storeu_ps(frac, _mm_sub_ps(t, f));
     const __m128i i = _mm_cvttps_epi32(f);
     const __m128i j = _mm_add_epi32(i, _mm_set1_epi32(1));
