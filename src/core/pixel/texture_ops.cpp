@@ -5,6 +5,10 @@
 
 #include <algorithm>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace soft9 {
 
 namespace {
@@ -32,6 +36,26 @@ void WriteChannels(unsigned firstChannel, unsigned endChannel, const StageColors
     }
 }
 
+#if defined(__SSE2__)
+// WriteChannels in SSE2 for the operations below: value(x1, x2) on the four
+// lanes of a channel, then std::clamp(v, 0, 1) as its two selects (v < 0 ?
+// 0 : (1 < v ? 1 : v), so NaN and -0 pass through as they do there).
+template <typename Value>
+void WriteChannelsSimd(unsigned firstChannel, unsigned endChannel, const StageColors* source1,
+                       const StageColors* source2, StageColors& out, Value value) {
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    for (unsigned c = firstChannel; c < endChannel; ++c) {
+        const __m128 x1 = source1 ? _mm_loadu_ps(source1->Channel(c)) : zero;
+        const __m128 x2 = source2 ? _mm_loadu_ps(source2->Channel(c)) : zero;
+        __m128 v = value(x1, x2);
+        const __m128 high = _mm_cmplt_ps(one, v);
+        v = _mm_or_ps(_mm_and_ps(high, one), _mm_andnot_ps(high, v));
+        v = _mm_andnot_ps(_mm_cmplt_ps(v, zero), v);  // v < 0 (after the first select: v was < 0) -> +0
+        _mm_storeu_ps(out.Channel(c), v);
+    }
+}
+#endif
+
 }  // namespace
 
 StageColors BroadcastStageColor(float r, float g, float b, float a) {
@@ -50,28 +74,6 @@ StageColors BroadcastStageColor(D3DCOLOR color) {
                                float(color & 0xFF) / 255.0f, float(color >> 24) / 255.0f);
 }
 
-bool IsBumpTextureOp(D3DTEXTUREOP op) { return op == D3DTOP_BUMPENVMAP || op == D3DTOP_BUMPENVMAPLUMINANCE; }
-
-bool IsBlendTextureOp(D3DTEXTUREOP op) {
-    return op >= D3DTOP_SELECTARG1 && op <= D3DTOP_LERP && !IsBumpTextureOp(op);
-}
-
-bool TextureOpReadsArgument(D3DTEXTUREOP op, unsigned index) {
-    if (!IsBlendTextureOp(op)) return false;
-    switch (op) {
-    case D3DTOP_SELECTARG1:
-    case D3DTOP_PREMODULATE:
-        return index == 1;
-    case D3DTOP_SELECTARG2:
-        return index == 2;
-    case D3DTOP_MULTIPLYADD:
-    case D3DTOP_LERP:
-        return index <= 2;
-    default:
-        return index == 1 || index == 2;
-    }
-}
-
 void ApplyTextureOp(D3DTEXTUREOP op, const TextureOpInputs& inputs, unsigned firstChannel, unsigned endChannel,
                     StageColors& out) {
     const StageColors* arg0 = inputs.argument[0];
@@ -84,6 +86,25 @@ void ApplyTextureOp(D3DTEXTUREOP op, const TextureOpInputs& inputs, unsigned fir
     auto write = [&](auto value) { WriteChannels(firstChannel, endChannel, arg0, arg1, arg2, out, value); };
     using P = const float*;
 
+#if defined(__SSE2__)
+    switch (op) {
+    case D3DTOP_SELECTARG1:
+        WriteChannelsSimd(firstChannel, endChannel, arg1, nullptr, out, [](__m128 x1, __m128) { return x1; });
+        return;
+    case D3DTOP_SELECTARG2:
+        WriteChannelsSimd(firstChannel, endChannel, nullptr, arg2, out, [](__m128, __m128 x2) { return x2; });
+        return;
+    case D3DTOP_MODULATE:
+        WriteChannelsSimd(firstChannel, endChannel, arg1, arg2, out,
+                          [](__m128 x1, __m128 x2) { return _mm_mul_ps(x1, x2); });
+        return;
+    case D3DTOP_ADD:
+        WriteChannelsSimd(firstChannel, endChannel, arg1, arg2, out,
+                          [](__m128 x1, __m128 x2) { return _mm_add_ps(x1, x2); });
+        return;
+    default: break;
+    }
+#endif
     switch (op) {
     case D3DTOP_SELECTARG1:
         write([](P, P x1, P, unsigned i) { return x1[i]; });

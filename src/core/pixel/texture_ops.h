@@ -85,12 +85,34 @@ struct TextureOpInputs {
     const StageColors* nextTexture = nullptr;
 };
 
-// Whether op reads argument index (0, 1 or 2: ARG0, ARG1, ARG2).
-bool TextureOpReadsArgument(D3DTEXTUREOP op, unsigned index);
 // Whether op is one of the D3DTEXTUREOP blend operations ApplyTextureOp
 // evaluates (everything from SELECTARG1 to LERP except the two bump ops).
-bool IsBlendTextureOp(D3DTEXTUREOP op);
-bool IsBumpTextureOp(D3DTEXTUREOP op);
+inline bool IsBumpTextureOp(D3DTEXTUREOP op) {
+    return op == D3DTOP_BUMPENVMAP || op == D3DTOP_BUMPENVMAPLUMINANCE;
+}
+inline bool IsBlendTextureOp(D3DTEXTUREOP op) {
+    return op >= D3DTOP_SELECTARG1 && op <= D3DTOP_LERP && !IsBumpTextureOp(op);
+}
+
+// The arguments op reads, bit i for ARGi: SELECTARG1 and PREMODULATE Arg1,
+// SELECTARG2 Arg2, MULTIPLYADD and LERP all three, every other blend Arg1
+// and Arg2; no blend none. (Inline: the cascade asks per quad.)
+inline unsigned TextureOpArgumentMask(D3DTEXTUREOP op) {
+    if (!IsBlendTextureOp(op)) return 0;
+    switch (op) {
+    case D3DTOP_SELECTARG1:
+    case D3DTOP_PREMODULATE: return 2u;
+    case D3DTOP_SELECTARG2: return 4u;
+    case D3DTOP_MULTIPLYADD:
+    case D3DTOP_LERP: return 7u;
+    default: return 6u;
+    }
+}
+
+// Whether op reads argument index (0, 1 or 2: ARG0, ARG1, ARG2).
+inline bool TextureOpReadsArgument(D3DTEXTUREOP op, unsigned index) {
+    return index < 3 && ((TextureOpArgumentMask(op) >> index) & 1u) != 0;
+}
 
 // Evaluates a blend operation on channels [firstChannel, endChannel) (0..3 =
 // r, g, b, a) and writes the saturated result to those channels of out; the
