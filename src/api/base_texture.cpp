@@ -221,6 +221,9 @@ TextureBase* TextureBase::OfLevel(const Surface& surface, UINT* face, UINT* leve
 DecodedShadow* TextureBase::SamplingShadow() {
     if (!DecodedShadow::Shadows(spec_.format)) return nullptr;
     if (spec_.usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) return nullptr;
+    // DYNAMIC textures are rewritten often (every frame, typically): a
+    // whole-texture decode per change would cost more than per-tap decoding.
+    if (spec_.usage & D3DUSAGE_DYNAMIC) return nullptr;
     if (spec_.pool != D3DPOOL_DEFAULT && spec_.pool != D3DPOOL_MANAGED) return nullptr;
     for (UINT face = 0; face < Faces(); ++face) {
         for (UINT level = 0; level < spec_.levels; ++level) {

@@ -103,6 +103,7 @@ public:
     void NoteContentChanged() { shadow_.NoteContentChanged(); }
     // The shadow draw setup may sample, or nullptr: for formats sampled
     // directly, textures a draw can write (RENDERTARGET, DEPTHSTENCIL),
+    // DYNAMIC ones (rewritten too often to pay a whole decode per change),
     // those outside DEFAULT and MANAGED, and while a level is locked (the
     // lock's writes are still to come).
     DecodedShadow* SamplingShadow();

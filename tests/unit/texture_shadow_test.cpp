@@ -186,6 +186,23 @@ TEST(TextureShadow, Dxt1SubLevelLockIsSeen) {
     ExpectDxt1Image(s, kSecond, "level 1 after its lock");
 }
 
+// A DYNAMIC texture (sampled from its memory, not shadowed) rewritten with
+// D3DLOCK_DISCARD.
+TEST(TextureShadow, Dxt1DynamicDiscardLockIsSeen) {
+    Scene s(kSize, kSize);
+    IDirect3DTexture9* texture = nullptr;
+    ASSERT_EQ(s.device->CreateTexture(kSize, kSize, 1, D3DUSAGE_DYNAMIC, D3DFMT_DXT1, D3DPOOL_DEFAULT, &texture,
+                                      nullptr),
+              D3D_OK);
+    ComPtr<IDirect3DTexture9> owned(texture);
+    LockAndFill(texture, 0, kFirst, D3DLOCK_DISCARD);
+    DrawTexels(s, texture);
+    ExpectDxt1Image(s, kFirst, "first");
+    LockAndFill(texture, 0, kSecond, D3DLOCK_DISCARD);
+    DrawTexels(s, texture);
+    ExpectDxt1Image(s, kSecond, "after a DISCARD lock");
+}
+
 // UpdateSurface and UpdateTexture write a D3DPOOL_DEFAULT texture.
 TEST(TextureShadow, Dxt1UpdateSurfaceIsSeen) {
     Scene s(kSize, kSize);
