@@ -44,14 +44,27 @@ template <typename Value>
 void WriteChannelsSimd(unsigned firstChannel, unsigned endChannel, const StageColors* source1,
                        const StageColors* source2, StageColors& out, Value value) {
     const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-    for (unsigned c = firstChannel; c < endChannel; ++c) {
-        const __m128 x1 = source1 ? _mm_loadu_ps(source1->Channel(c)) : zero;
-        const __m128 x2 = source2 ? _mm_loadu_ps(source2->Channel(c)) : zero;
-        __m128 v = value(x1, x2);
+    auto channel = [&](const float* x1, const float* x2, float* result) {
+        __m128 v = value(x1 ? _mm_loadu_ps(x1) : zero, x2 ? _mm_loadu_ps(x2) : zero);
         const __m128 high = _mm_cmplt_ps(one, v);
         v = _mm_or_ps(_mm_and_ps(high, one), _mm_andnot_ps(high, v));
         v = _mm_andnot_ps(_mm_cmplt_ps(v, zero), v);  // v < 0 (after the first select: v was < 0) -> +0
-        _mm_storeu_ps(out.Channel(c), v);
+        _mm_storeu_ps(result, v);
+    };
+    // The cascade's two calls, color (r, g, b) and alpha, without the
+    // per-channel Channel() lookups.
+    if (firstChannel == 0 && endChannel >= 3) {
+        channel(source1 ? source1->r : nullptr, source2 ? source2->r : nullptr, out.r);
+        channel(source1 ? source1->g : nullptr, source2 ? source2->g : nullptr, out.g);
+        channel(source1 ? source1->b : nullptr, source2 ? source2->b : nullptr, out.b);
+        firstChannel = 3;
+    }
+    if (firstChannel == 3 && endChannel == 4) {
+        channel(source1 ? source1->a : nullptr, source2 ? source2->a : nullptr, out.a);
+        return;
+    }
+    for (unsigned c = firstChannel; c < endChannel; ++c) {
+        channel(source1 ? source1->Channel(c) : nullptr, source2 ? source2->Channel(c) : nullptr, out.Channel(c));
     }
 }
 #endif
