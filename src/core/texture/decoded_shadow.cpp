@@ -69,7 +69,9 @@ bool ForEachTexel(const TextureView& source, const TextureLevelView& level, unsi
 
 }  // namespace
 
-DecodedShadow::~DecodedShadow() { Release(); }
+DecodedShadow::~DecodedShadow() {
+    if (built_) Release(built_.get());
+}
 
 size_t DecodedShadow::TotalBytes() { return g_totalBytes.load(std::memory_order_relaxed); }
 
@@ -79,21 +81,21 @@ bool DecodedShadow::Shadows(D3DFORMAT format) {
     return info && !info->palettized && CanDecodeTexels(format);
 }
 
-void DecodedShadow::Release() {
-    std::vector<uint8_t>().swap(storage_);
-    if (reserved_) g_totalBytes.fetch_sub(reserved_, std::memory_order_relaxed);
-    reserved_ = 0;
-    builtGeneration_ = 0;
+void DecodedShadow::Release(Built* built) {
+    std::vector<uint8_t>().swap(built->storage);
+    if (built->reserved) g_totalBytes.fetch_sub(built->reserved, std::memory_order_relaxed);
+    built->reserved = 0;
+    built->generation = 0;
 }
 
-bool DecodedShadow::SameSource(const TextureView& source) const {
-    if (source.format != source_.format || source.type != source_.type || source.levelCount != source_.levelCount) {
+bool DecodedShadow::SameSource(const TextureView& source, const TextureView& built) {
+    if (source.format != built.format || source.type != built.type || source.levelCount != built.levelCount) {
         return false;
     }
     for (unsigned f = 0; f < FaceCount(source); ++f) {
         for (unsigned l = 0; l < source.levelCount; ++l) {
             const TextureLevelView& a = source.levels[f][l];
-            const TextureLevelView& b = source_.levels[f][l];
+            const TextureLevelView& b = built.levels[f][l];
             if (a.data != b.data || a.rowPitch != b.rowPitch || a.slicePitch != b.slicePitch || a.width != b.width ||
                 a.height != b.height || a.depth != b.depth) {
                 return false;
@@ -107,17 +109,21 @@ const TextureView* DecodedShadow::Acquire(const TextureView& source) {
     if (!Shadows(source.format)) return nullptr;
     const std::lock_guard<std::mutex> lock(mutex_);
     const uint64_t generation = generation_.load(std::memory_order_relaxed);
-    if (builtGeneration_ == generation && SameSource(source)) return &view_;
-    Release();
-    if (!Build(source)) {
-        Release();
+    if (built_ && built_->generation == generation && SameSource(source, built_->source)) return &built_->view;
+    if (!built_) {
+        built_.reset(new (std::nothrow) Built);
+        if (!built_) return nullptr;
+    }
+    Release(built_.get());
+    if (!Build(source, built_.get())) {
+        Release(built_.get());
         return nullptr;
     }
-    builtGeneration_ = generation;
-    return &view_;
+    built_->generation = generation;
+    return &built_->view;
 }
 
-bool DecodedShadow::Build(const TextureView& source) {
+bool DecodedShadow::Build(const TextureView& source, Built* built) {
     const FormatInfo* info = FindFormat(source.format);
     unsigned bw = 1, bh = 1;
     if (!info || !TexelBlockSize(source.format, &bw, &bh) || bw * bh > 16) return false;
@@ -147,23 +153,24 @@ bool DecodedShadow::Build(const TextureView& source) {
     if (texels > SIZE_MAX / texelBytes) return false;
     const size_t total = texels * texelBytes;
     if (!ReserveBytes(total)) return false;
-    reserved_ = total;
+    built->reserved = total;
     try {
-        storage_.resize(total);
+        built->storage.resize(total);
     } catch (const std::bad_alloc&) {
         return false;
     }
 
-    view_ = TextureView{};
-    view_.format = bytes ? D3DFMT_A8R8G8B8 : D3DFMT_A32B32G32R32F;
-    view_.type = source.type;
-    view_.levelCount = levels;
+    TextureView& view = built->view;
+    view = TextureView{};
+    view.format = bytes ? D3DFMT_A8R8G8B8 : D3DFMT_A32B32G32R32F;
+    view.type = source.type;
+    view.levelCount = levels;
     size_t offset = 0;
     for (unsigned f = 0; f < faces; ++f) {
         for (unsigned l = 0; l < levels; ++l) {
             const TextureLevelView& from = source.levels[f][l];
-            TextureLevelView& to = view_.levels[f][l];
-            uint8_t* data = storage_.data() + offset;
+            TextureLevelView& to = view.levels[f][l];
+            uint8_t* data = built->storage.data() + offset;
             to.data = data;
             to.width = from.width;
             to.height = from.height;
@@ -188,7 +195,7 @@ bool DecodedShadow::Build(const TextureView& source) {
                          });
         }
     }
-    source_ = source;
+    built->source = source;
     return true;
 }
 

@@ -33,6 +33,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -65,17 +66,23 @@ public:
     static size_t TotalBytes();
 
 private:
-    bool SameSource(const TextureView& source) const;
-    bool Build(const TextureView& source);
-    void Release();
+    // What a build made; allocated at the first Acquire, so that the many
+    // textures never sampled pay a mutex and a counter only.
+    struct Built {
+        uint64_t generation = 0;        // 0: nothing built
+        TextureView source;             // what the shadow was built from
+        TextureView view;               // the decoded levels
+        std::vector<uint8_t> storage;   // the levels' texels
+        size_t reserved = 0;            // bytes counted in the budget
+    };
+
+    static bool SameSource(const TextureView& a, const TextureView& b);
+    static bool Build(const TextureView& source, Built* built);
+    static void Release(Built* built);
 
     std::mutex mutex_;
     std::atomic<uint64_t> generation_{1};
-    uint64_t builtGeneration_ = 0;  // 0: nothing built
-    TextureView source_;            // what the shadow was built from
-    TextureView view_;              // the decoded levels
-    std::vector<uint8_t> storage_;  // 16-byte aligned by construction of the offsets
-    size_t reserved_ = 0;           // bytes counted in the budget
+    std::unique_ptr<Built> built_;
 };
 
 }  // namespace soft9
