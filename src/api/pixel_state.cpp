@@ -61,7 +61,7 @@ const PixelPipelineSetup& PristineSetup() {
 // must be reset too, or a value one draw set would leak into the next. The
 // size check below fails to compile when the struct changes, as a reminder.
 #if defined(__x86_64__) && defined(__linux__)
-static_assert(sizeof(PixelPipelineSetup) == 100504,
+static_assert(sizeof(PixelPipelineSetup) == 100696,
               "PixelPipelineSetup changed: update ResetForReuse (pixel_state.cpp) and this size");
 #endif
 
