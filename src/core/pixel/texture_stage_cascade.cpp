@@ -18,7 +18,10 @@ struct CascadeRegisters {
     const StageColors* temp;
 };
 
-const StageColors* SourceColors(const StageArgument& argument, unsigned stage, const CascadeRegisters& registers) {
+// Inlined: the cascade calls it twice per operation and quad, and the call
+// cost more than the switch.
+inline __attribute__((always_inline)) const StageColors* SourceColors(const StageArgument& argument, unsigned stage,
+                                                                      const CascadeRegisters& registers) {
     switch (argument.source) {
     case StageArgumentSource::Diffuse:
         return registers.inputs.diffuse;
@@ -97,11 +100,24 @@ void SelectChannels(const StageColors& source, unsigned first, unsigned end, Sta
     for (unsigned c = first; c < end; ++c) ClampUnitFour(source.Channel(c), out.Channel(c));
 }
 
+// Any other operation: ApplyTextureOp on the resolved arguments. Out of
+// line, so that the shortcuts below inline into the cascade loop small.
+__attribute__((noinline)) void RunGeneralOperation(D3DTEXTUREOP op, uint8_t reads, const StageArgument (&arguments)[3],
+                                                   BlendAlphaSource blendAlpha, const TextureStage& stage, unsigned s,
+                                                   const TextureStageSetup& setup, const CascadeRegisters& registers,
+                                                   unsigned first, unsigned end, StageColors& result) {
+    StageColors scratch[3];
+    const TextureOpInputs inputs = OperationInputs(op, reads, arguments, blendAlpha, stage, s, setup, registers, scratch);
+    ApplyTextureOp(op, inputs, first, end, result);
+}
+
 // One operation (the color one on channels 0..2, or the alpha one on 3).
-void RunOperation(D3DTEXTUREOP op, uint8_t reads, int8_t selects, bool modulates,
-                  const StageArgument (&arguments)[3], BlendAlphaSource blendAlpha, const TextureStage& stage,
-                  unsigned s, const TextureStageSetup& setup, const CascadeRegisters& registers, unsigned first,
-                  unsigned end, StageColors& result) {
+inline __attribute__((always_inline)) void RunOperation(D3DTEXTUREOP op, uint8_t reads, int8_t selects,
+                                                        bool modulates, const StageArgument (&arguments)[3],
+                                                        BlendAlphaSource blendAlpha, const TextureStage& stage,
+                                                        unsigned s, const TextureStageSetup& setup,
+                                                        const CascadeRegisters& registers, unsigned first,
+                                                        unsigned end, StageColors& result) {
     if (selects >= 0) {
         SelectChannels(*SourceColors(arguments[selects], s, registers), first, end, result);
         return;
@@ -113,9 +129,7 @@ void RunOperation(D3DTEXTUREOP op, uint8_t reads, int8_t selects, bool modulates
         for (unsigned c = first; c < end; ++c) MultiplyClampUnitFour(x1.Channel(c), x2.Channel(c), result.Channel(c));
         return;
     }
-    StageColors scratch[3];
-    const TextureOpInputs inputs = OperationInputs(op, reads, arguments, blendAlpha, stage, s, setup, registers, scratch);
-    ApplyTextureOp(op, inputs, first, end, result);
+    RunGeneralOperation(op, reads, arguments, blendAlpha, stage, s, setup, registers, first, end, result);
 }
 
 }  // namespace
