@@ -5,7 +5,7 @@
 #  - NAME_replay: replay_main.cpp's main (any compiler): runs files and
 #    fixed-seed mutations of them, to replay a finding or smoke-test the
 #    seed corpus under the sanitizers.
-set(SOFT9_FUZZ_TARGETS shader_bytecode vertex_declaration_draw d3dx_image)
+set(SOFT9_FUZZ_TARGETS shader_bytecode vertex_declaration_draw d3dx_image d3dx_assemble_shader state_sequence)
 foreach(name ${SOFT9_FUZZ_TARGETS})
   add_executable(${name}_replay ${name}_fuzzer.cpp replay_main.cpp)
   target_include_directories(${name}_replay PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -130,3 +130,91 @@ body = bytes(rng.randrange(256) for _ in range(1400))
 write("vertex_declaration_draw", "position_color_uv", decl + struct.pack("<I", 0) + body)
 for i in range(4):
     write("vertex_declaration_draw", f"random{i}", bytes(rng.randrange(256) for _ in range(600 + 400 * i)))
+
+
+# Shader assembly (d3dx_assemble_shader): the listings of the samples and of
+# the assembler tests (which hold the seed's listings), as text files. A
+# listing is a run of adjacent C string literals whose text starts with a
+# version instruction (after comments).
+import re
+
+root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+literal_run = re.compile(r'(?:"(?:[^"\\\n]|\\.)*"\s*(?://[^\n]*\n\s*)*)+')
+version = re.compile(r'^(?:\s|//[^\n]*\n|;[^\n]*\n)*[vp]s[._]\d[._][\dx]', re.S)
+
+
+def listings(path):
+    text = open(os.path.join(root, path)).read()
+    for run in literal_run.finditer(text):
+        pieces = re.findall(r'"((?:[^"\\\n]|\\.)*)"', run.group(0))
+        listing = "".join(pieces).encode().decode("unicode_escape")
+        if version.match(listing) and "\n" in listing:
+            yield listing
+
+
+asm_sources = ["samples/shaders/shaders.cpp", "samples/pixel_shaders/pixel_shaders.cpp",
+               "samples/recipes/recipes.cpp", "samples/scene/scene.cpp",
+               "tests/unit/shader_asm_test_shaders.h"]
+for path in asm_sources:
+    stem = os.path.splitext(os.path.basename(path))[0]
+    for i, listing in enumerate(listings(path)):
+        write("d3dx_assemble_shader", f"{stem}_{i:02d}.asm", listing.encode())
+
+
+# State sequences (state_sequence_fuzzer.cpp's decoding): a byte opcode
+# (modulo 24) and its arguments; Small(v) is a byte that is not 0 modulo 8
+# (a plausible value follows) and v; F(x) the same for a float x/32.
+def small(v):
+    return bytes([1, v & 0xFF])
+
+
+def f(x):
+    return bytes([1, int(x * 32) + 128])
+
+
+def u32(v):
+    return struct.pack("<I", v & 0xFFFFFFFF)
+
+
+def render_state(state, value):
+    return bytes([0, 1, state, 1, value])
+
+
+def stream(index, stride):
+    return bytes([12]) + small(index) + bytes([0, 1]) + small(0) + small(stride)
+
+
+def draw_primitive(ptype, start, count):
+    return bytes([19, ptype, 0]) + small(start) + small(count)
+
+
+def draw_indexed(ptype, base, min_index, vertices, start, count):
+    return bytes([19, ptype, 1]) + small(base + 4) + small(min_index) + small(vertices) + small(start) + small(count)
+
+
+def clear(flags, color):
+    rect = small(2) + small(2) + small(10) + small(10)
+    return bytes([18]) + rect * 3 + bytes([1, 1, flags, 1]) + u32(color) + f(1.0) + u32(0)
+
+
+def state_block(slot, call, block_type=None):
+    return bytes([21, slot, call]) + (bytes([1, block_type]) if block_type is not None else b"")
+
+
+def shader(which, pick):
+    return bytes([13]) + small(0) + small(4) + f(0.5) * 8 + bytes([which, pick])
+
+
+DECLARATION, INDICES16 = bytes([11, 0, 0]), bytes([12]) + small(0) + bytes([2, 0])
+begin, end = bytes([16]), bytes([17])
+write("state_sequence", "scene_draws", DECLARATION + stream(0, 16) + INDICES16 + clear(7, 0xff336699) + begin
+      + draw_primitive(4, 0, 2) + draw_indexed(4, 0, 0, 16, 0, 4) + bytes([19, 4, 2]) + small(16) + small(4) + end)
+write("state_sequence", "state_block_record", state_block(0, 0) + render_state(27, 1) + render_state(7, 0)
+      + render_state(22, 3) + state_block(0, 1) + state_block(0, 4) + state_block(1, 2, 1) + render_state(8, 2)
+      + state_block(1, 4) + state_block(0, 3) + state_block(0, 5))
+write("state_sequence", "shaders", DECLARATION + stream(0, 16) + shader(0, 0) + shader(1, 0) + shader(2, 0)
+      + shader(3, 0) + begin + draw_primitive(4, 0, 2) + end)
+write("state_sequence", "render_target", bytes([15, 1, 1, 1, 0]) + clear(1, 0xffffffff)
+      + bytes([15, 4, 0]) + begin + bytes([19, 4, 2]) + small(16) + small(2) + end + bytes([15, 0, 1, 1, 0]))
+for i in range(4):
+    write("state_sequence", f"random{i}", bytes(rng.randrange(256) for _ in range(200 + 300 * i)))

@@ -1,12 +1,11 @@
 // libFuzzer target: shader bytecode. The input is a token stream (little-
 // endian DWORDs) given to CreateVertexShader and CreatePixelShader; a shader
-// the device accepts is then drawn with: a two-triangle list from a vertex
-// buffer with position, normal, colour and two texture coordinates, random
-// constants, and a texture on samplers 0-3 and vertex sampler 0.
+// the device accepts is then drawn (shader_draw.h) with constants from the
+// input.
 // CreateVertexShader takes no length, so the stream is followed by end
 // tokens up to the most tokens soft9 reads (kMaxShaderTokens): any read the
 // parser makes is inside the buffer unless it is a real overrun.
-#include "fuzz_device.h"
+#include "shader_draw.h"
 
 #include "core/shader/shader_bytecode.h"
 
@@ -14,75 +13,9 @@
 
 namespace {
 
-struct Vertex {
-    float position[3];
-    float normal[3];
-    D3DCOLOR color;
-    float uv0[2];
-    float uv1[4];
-};
-
-const D3DVERTEXELEMENT9 kElements[] = {
-    {0, 0, D3DDECLTYPE_FLOAT3, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_POSITION, 0},
-    {0, 12, D3DDECLTYPE_FLOAT3, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_NORMAL, 0},
-    {0, 24, D3DDECLTYPE_D3DCOLOR, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_COLOR, 0},
-    {0, 28, D3DDECLTYPE_FLOAT2, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_TEXCOORD, 0},
-    {0, 36, D3DDECLTYPE_FLOAT4, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_TEXCOORD, 1},
-    D3DDECL_END()};
-
 std::vector<DWORD>& TokenBuffer() {
     static std::vector<DWORD> tokens(soft9::kMaxShaderTokens, 0x0000FFFF);
     return tokens;
-}
-
-void Draw(IDirect3DDevice9* device, IDirect3DVertexShader9* vs, IDirect3DPixelShader9* ps, fuzz::InputReader& in) {
-    static IDirect3DVertexBuffer9* buffer = nullptr;
-    static IDirect3DVertexDeclaration9* declaration = nullptr;
-    static IDirect3DTexture9* texture = nullptr;
-    if (!buffer) {
-        const Vertex vertices[6] = {
-            {{-1, -1, 0.5f}, {0, 0, 1}, 0xffff0000, {0, 0}, {0, 0, 0, 1}},
-            {{-1, 1, 0.5f}, {0, 0, 1}, 0xff00ff00, {0, 1}, {0, 1, 0, 1}},
-            {{1, -1, 0.5f}, {0, 0, 1}, 0xff0000ff, {1, 0}, {1, 0, 0, 1}},
-            {{1, -1, 0.5f}, {0, 0, 1}, 0xff0000ff, {1, 0}, {1, 0, 0, 1}},
-            {{-1, 1, 0.5f}, {0, 0, 1}, 0xff00ff00, {0, 1}, {0, 1, 0, 1}},
-            {{1, 1, 0.5f}, {0, 0, 1}, 0xffffffff, {1, 1}, {1, 1, 1, 1}},
-        };
-        if (FAILED(device->CreateVertexBuffer(sizeof vertices, 0, 0, D3DPOOL_MANAGED, &buffer, nullptr))) return;
-        void* data = nullptr;
-        if (SUCCEEDED(buffer->Lock(0, 0, &data, 0))) {
-            std::memcpy(data, vertices, sizeof vertices);
-            buffer->Unlock();
-        }
-        device->CreateVertexDeclaration(kElements, &declaration);
-        texture = fuzz::MakeCheckerTexture(device);
-    }
-    // Constants from the rest of the input (the shader's own defs win).
-    float constants[8 * 4];
-    for (float& c : constants) c = in.Float();
-    int integers[4 * 4];
-    for (int& i : integers) i = int(in.U32() % 256) - 128;
-    BOOL booleans[4];
-    for (BOOL& b : booleans) b = in.Byte() & 1;
-    device->SetVertexShaderConstantF(0, constants, 8);
-    device->SetPixelShaderConstantF(0, constants, 8);
-    device->SetVertexShaderConstantI(0, integers, 4);
-    device->SetPixelShaderConstantI(0, integers, 4);
-    device->SetVertexShaderConstantB(0, booleans, 4);
-    device->SetPixelShaderConstantB(0, booleans, 4);
-    for (DWORD stage = 0; stage < 4; ++stage) device->SetTexture(stage, texture);
-    device->SetTexture(D3DVERTEXTEXTURESAMPLER0, texture);
-    device->SetVertexDeclaration(declaration);
-    device->SetStreamSource(0, buffer, 0, sizeof(Vertex));
-    device->SetVertexShader(vs);
-    device->SetPixelShader(ps);
-    device->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
-    if (SUCCEEDED(device->BeginScene())) {
-        device->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 2);
-        device->EndScene();
-    }
-    device->SetVertexShader(nullptr);
-    device->SetPixelShader(nullptr);
 }
 
 }  // namespace
@@ -100,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     IDirect3DPixelShader9* ps = nullptr;
     device->CreateVertexShader(tokens.data(), &vs);
     device->CreatePixelShader(tokens.data(), &ps);
-    if (vs || ps) Draw(device, vs, ps, in);
+    if (vs || ps) fuzz::DrawWithShaders(device, vs, ps, in);
     if (vs) vs->Release();
     if (ps) ps->Release();
     std::fill(tokens.begin(), tokens.begin() + tokenCount, 0x0000FFFF);

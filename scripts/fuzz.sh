@@ -4,10 +4,13 @@
 # build directory (build-fuzz/, or $SOFT9_FUZZ_BUILD_DIR) and runs it for
 # SECONDS (default 600) on a copy of its seed corpus (fuzz/corpus/NAME, kept
 # in the repository; new inputs go to build-fuzz/corpus/NAME), on
-# $SOFT9_FUZZ_JOBS processes (default 1). A crash, an out-of-bounds access,
-# undefined behaviour or a leak stops it and leaves the input in
-# build-fuzz/artifacts/. Extra arguments go to libFuzzer.
-# Usage: scripts/fuzz.sh shader_bytecode|vertex_declaration_draw|d3dx_image [SECONDS] [libFuzzer flags]
+# $SOFT9_FUZZ_JOBS processes (default 1: one process, in the foreground).
+# A crash, an out-of-bounds access, undefined behaviour, a leak, an input
+# that runs longer than 10 s or makes it use more than 2 GiB stops it and
+# leaves the input in build-fuzz/artifacts/. Extra arguments go to
+# libFuzzer. libFuzzer's runtime comes with clang (libclang-rt-dev).
+# Usage: scripts/fuzz.sh NAME [SECONDS] [libFuzzer flags], NAME one of
+#   shader_bytecode vertex_declaration_draw d3dx_image d3dx_assemble_shader state_sequence
 set -euo pipefail
 cd "$(dirname "$0")/.."
 name="${1:?usage: $0 NAME [SECONDS] (NAME: one of fuzz/*_fuzzer.cpp without _fuzzer.cpp)}"
@@ -32,4 +35,4 @@ export UBSAN_OPTIONS="print_stacktrace=1 halt_on_error=1 ${UBSAN_OPTIONS:-}"
 jobs=()
 [ "${SOFT9_FUZZ_JOBS:-1}" -gt 1 ] && jobs=(-jobs="$SOFT9_FUZZ_JOBS" -workers="$SOFT9_FUZZ_JOBS")
 SOFT9_THREADS="${SOFT9_THREADS:-1}" "$build/fuzz/${name}_fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 \
-  -print_final_stats=1 "${jobs[@]}" -artifact_prefix="$build/artifacts/${name}-" "$@" "$corpus"
+  -timeout=10 -print_final_stats=1 "${jobs[@]}" -artifact_prefix="$build/artifacts/${name}-" "$@" "$corpus"

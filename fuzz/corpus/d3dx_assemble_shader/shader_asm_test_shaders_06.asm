@@ -1,0 +1,2 @@
+ps_1_1          // version instruction
+mov r0, v0

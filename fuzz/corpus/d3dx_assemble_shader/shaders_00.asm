@@ -1,0 +1,5 @@
+vs_1_1
+dcl_position v0
+dcl_color v1
+m4x4 oPos, v0, c0   ; transform by the matrix in c0..c3
+mov oD0, v1         ; the vertex colour
