@@ -19,3 +19,10 @@ foreach(name ${SOFT9_FUZZ_TARGETS})
     target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()
+
+# With testing on, CTest replays each seed corpus (every file once, no
+# mutations: a few seconds), so the findings kept there stay fixed.
+foreach(name ${SOFT9_FUZZ_TARGETS})
+  add_test(NAME fuzz.replay.${name} COMMAND ${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set_tests_properties(fuzz.replay.${name} PROPERTIES ENVIRONMENT SOFT9_THREADS=1)
+endforeach()

@@ -411,7 +411,10 @@ void Call(IDirect3DDevice9* device, Resources& r, fuzz::InputReader& in, IDirect
             const UINT divider = Small(in, 4);
             const UINT flag = in.Byte() % 3 == 0 ? D3DSTREAMSOURCE_INDEXEDDATA
                                                  : (in.Byte() % 3 == 0 ? D3DSTREAMSOURCE_INSTANCEDATA : 0);
-            device->SetStreamSourceFreq(stream, flag | divider);
+            // At most 15 instances (vertex_declaration_draw_fuzzer.cpp says why).
+            const UINT frequency = flag | divider;
+            const bool indexed = (frequency & D3DSTREAMSOURCE_INDEXEDDATA) != 0;
+            device->SetStreamSourceFreq(stream, indexed ? frequency & 0xC000000F : frequency);
             break;
         }
         default: {

@@ -105,7 +105,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const UINT stride = in.Byte() % 2 ? in.U32() % 512 : in.Byte() % 64;
         const UINT offset = in.Byte() % 2 ? in.U32() : in.Byte() % 32 * 4;
         device->SetStreamSource(stream, in.Byte() % 5 ? buffers.vertices[stream] : nullptr, offset, stride);
-        device->SetStreamSourceFreq(stream, in.Byte() % 4 ? 1 : in.U32());
+        // Any setting, but at most 15 instances: each instance is a whole
+        // draw, so INDEXEDDATA with a count of millions is legal work that
+        // takes minutes (the first 10-minute run timed out on 0x6a536f0a).
+        const UINT frequency = in.Byte() % 4 ? 1 : in.U32();
+        const bool indexed = (frequency & D3DSTREAMSOURCE_INDEXEDDATA) != 0;
+        device->SetStreamSourceFreq(stream, indexed ? frequency & 0xC000000F : frequency);
     }
     device->SetIndices(in.Byte() & 1 ? buffers.indices32 : buffers.indices16);
     device->SetTexture(0, in.Byte() & 1 ? buffers.texture : nullptr);

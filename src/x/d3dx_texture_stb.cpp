@@ -146,6 +146,37 @@ bool JpegHuffmanTablesFit(const uint8_t* data, size_t size) {
     return true;
 }
 
+// stb_image 2.27 copies each PNG IDAT chunk into a buffer it allocates
+// only for a non-empty chunk: an empty first IDAT makes it memcpy to a
+// null pointer (undefined behaviour; UBSan, d3dx_image fuzzer). The image
+// data is the concatenation of the IDAT chunks' data (PNG, 11.2.4 IDAT),
+// so empty ones carry nothing: this copies a PNG without them, and
+// returns false (no copy needed) for other files and PNGs without one.
+bool CopyWithoutEmptyPngDataChunks(const uint8_t* data, size_t size, std::vector<uint8_t>* copy) {
+    static const uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+    if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return false;
+    copy->assign(data, data + 8);
+    bool dropped = false;
+    size_t at = 8;
+    // Chunks: a big-endian length, a 4-byte type, the data, a CRC (which
+    // stb reads after the data, so an empty IDAT at the very end of the
+    // file reaches the copy without one).
+    while (at + 8 <= size) {
+        const size_t length = size_t(data[at]) << 24 | size_t(data[at + 1]) << 16 | size_t(data[at + 2]) << 8 |
+                              data[at + 3];
+        if (length == 0 && std::memcmp(data + at + 4, "IDAT", 4) == 0) {
+            dropped = true;
+            at += std::min<size_t>(12, size - at);
+            continue;
+        }
+        if (at + 12 > size || length > size - at - 12) break;  // a truncated chunk: left to stb as it is
+        copy->insert(copy->end(), data + at, data + at + 12 + length);
+        at += 12 + length;
+    }
+    copy->insert(copy->end(), data + at, data + size);
+    return dropped;
+}
+
 }  // namespace
 
 bool StbImageInfo(const uint8_t* data, size_t size, int* width, int* height, int* channels, bool* isHdr) {
@@ -156,6 +187,11 @@ bool StbImageInfo(const uint8_t* data, size_t size, int* width, int* height, int
 }
 
 bool StbLoadRgba8(const uint8_t* data, size_t size, int* width, int* height, std::vector<uint8_t>* rgba) {
+    std::vector<uint8_t> cleaned;
+    if (CopyWithoutEmptyPngDataChunks(data, size, &cleaned)) {
+        data = cleaned.data();
+        size = cleaned.size();
+    }
     if (!FitsInt(size) || !JpegHuffmanTablesFit(data, size)) return false;
     int channels = 0;
     stbi_uc* pixels = stbi_load_from_memory(data, int(size), width, height, &channels, 4);
@@ -166,6 +202,11 @@ bool StbLoadRgba8(const uint8_t* data, size_t size, int* width, int* height, std
 }
 
 bool StbLoadRgbaFloat(const uint8_t* data, size_t size, int* width, int* height, std::vector<float>* rgba) {
+    std::vector<uint8_t> cleaned;
+    if (CopyWithoutEmptyPngDataChunks(data, size, &cleaned)) {
+        data = cleaned.data();
+        size = cleaned.size();
+    }
     if (!FitsInt(size) || !HdrRunsTerminate(data, size) || !JpegHuffmanTablesFit(data, size)) return false;
     int channels = 0;
     float* pixels = stbi_loadf_from_memory(data, int(size), width, height, &channels, 4);

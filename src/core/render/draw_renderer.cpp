@@ -303,10 +303,13 @@ void RenderScreenPrimitives(const ScreenPrimitives& primitives, const PixelPipel
         RenderLines(primitives, setup);
         break;
     case PrimitiveClass::kTriangle:
-        if (setup.fillMode == D3DFILL_SOLID) {
-            RenderTriangles(primitives, setup);
-        } else {
+        // Any D3DRS_FILLMODE but point and wireframe fills: SetRenderState
+        // takes other values unchecked, and converting only those two
+        // keeps the recursion finite (state_sequence fuzzer).
+        if (setup.fillMode == D3DFILL_POINT || setup.fillMode == D3DFILL_WIREFRAME) {
             RenderScreenPrimitives(ApplyFillMode(primitives, setup.fillMode), setup);
+        } else {
+            RenderTriangles(primitives, setup);
         }
         break;
     }
