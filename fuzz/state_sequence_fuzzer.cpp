@@ -492,7 +492,8 @@ void CheckKnownTriangle(IDirect3DDevice9* device, Resources& r) {
         std::abort();
     }
     for (int y = 0; y < 16; ++y) {
-        const auto* row = reinterpret_cast<const uint32_t*>(static_cast<const uint8_t*>(locked.pBits) + y * locked.Pitch);
+        const auto* bytes = static_cast<const uint8_t*>(locked.pBits) + y * locked.Pitch;
+        const auto* row = reinterpret_cast<const uint32_t*>(bytes);
         for (int x = 0; x < 16; ++x) {
             const bool inside = x >= 1 && y >= 1 && x + y < 14, outside = x + y > 18;
             if ((inside && row[x] != 0xffff0000u) || (outside && row[x] != 0xff000000u)) {

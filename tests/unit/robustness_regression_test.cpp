@@ -7,12 +7,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace {
 
 using device_test::ComPtr;
 using device_test::DeviceFixture;
+using device_test::RenderTargetReader;
 
 // A JPEG whose one DHT segment holds a table with 16 code counts of 17
 // (272 symbols). JPEG allows at most 256 symbols per Huffman table (each
@@ -60,6 +62,113 @@ TEST(RobustnessRegression, JpegHuffmanTableOf256SymbolsIsNotRefusedForItsSize) {
     D3DXIMAGE_INFO info;
     const HRESULT hr = D3DXGetImageInfoFromFileInMemory(file.data(), UINT(file.size()), &info);
     EXPECT_EQ(hr, D3DXERR_INVALIDDATA);  // no frame header: stb's own answer
+}
+
+// state_sequence fuzzer (docs/robustness.md, finding 4): D3DRS_FILLMODE
+// takes any DWORD (SetRenderState checks no values), and a triangle drawn
+// with a value other than D3DFILL_POINT (1), D3DFILL_WIREFRAME (2) or
+// D3DFILL_SOLID (3) made the renderer convert it to itself again and again
+// until the stack overflowed. D3D9 leaves such values undefined; soft9
+// fills (docs/robustness.md). The draw succeeds, fills, and the device
+// draws a wireframe afterwards.
+TEST(RobustnessRegression, FillModesOutsideTheEnumFillInsteadOfRecursing) {
+    DeviceFixture f(16, 16);
+    struct Vertex {
+        float x, y, z, rhw;
+        D3DCOLOR color;
+    };
+    // A pre-transformed triangle over the upper left half: (4, 4) is well
+    // inside it, (14, 14) outside.
+    const Vertex triangle[3] = {
+        {0, 0, 0.5f, 1, 0xffff0000}, {16, 0, 0.5f, 1, 0xffff0000}, {0, 16, 0.5f, 1, 0xffff0000}};
+    ComPtr<IDirect3DSurface9> backBuffer = f.BackBuffer();
+    RenderTargetReader reader(f.device.get(), backBuffer.get(), 4);
+    ASSERT_EQ(f.device->SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE), D3D_OK);
+    ASSERT_EQ(f.device->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE), D3D_OK);
+    for (DWORD fillMode : {DWORD(0), DWORD(4), DWORD(0x7fffffff), DWORD(0xffffffff)}) {
+        SCOPED_TRACE(fillMode);
+        EXPECT_EQ(f.device->SetRenderState(D3DRS_FILLMODE, fillMode), D3D_OK);
+        ASSERT_EQ(f.device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0), D3D_OK);
+        ASSERT_EQ(f.device->BeginScene(), D3D_OK);
+        EXPECT_EQ(f.device->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, triangle, sizeof triangle[0]), D3D_OK);
+        ASSERT_EQ(f.device->EndScene(), D3D_OK);
+        reader.Update();
+        EXPECT_EQ(uint32_t(reader.At(4, 4)), 0xffff0000u);
+        EXPECT_EQ(uint32_t(reader.At(14, 14)), 0xff000000u);
+    }
+    // Wireframe still outlines: the inside of the triangle stays clear.
+    EXPECT_EQ(f.device->SetRenderState(D3DRS_FILLMODE, D3DFILL_WIREFRAME), D3D_OK);
+    ASSERT_EQ(f.device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0), D3D_OK);
+    ASSERT_EQ(f.device->BeginScene(), D3D_OK);
+    EXPECT_EQ(f.device->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, triangle, sizeof triangle[0]), D3D_OK);
+    ASSERT_EQ(f.device->EndScene(), D3D_OK);
+    reader.Update();
+    EXPECT_EQ(uint32_t(reader.At(4, 4)), 0xff000000u);
+}
+
+// d3dx_image fuzzer (finding 5): a PNG whose first IDAT chunk is empty.
+// Debian's stb_image 2.27 then copied the chunk's 0 bytes into a buffer it
+// had not allocated (memcpy to NULL: undefined behaviour, UBSan). An empty
+// IDAT adds nothing to the image data, the concatenation of the IDAT
+// chunks (PNG 11.2.4), so the file is the image of its other chunks.
+// This is the fuzzer's minimized input (IHDR 5x3, 8-bit grey, with CRCs
+// of 0, which stb does not check) ...
+const uint8_t kPngEndingInAnEmptyIdat[] = {
+    0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+    0x44, 0x52, 0x00, 0x00, 0x00, 0x05, 0x00, 0x00, 0x00, 0x03, 0x08, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x49, 0x44, 0x41, 0x54};
+
+// ... and a valid 1x1 grey PNG (zlib stream of the one row: filter 0,
+// grey 0x80, written as a stored block) with an empty IDAT before the one
+// that holds the data.
+std::vector<uint8_t> GreyPngWithEmptyFirstIdat() {
+    auto be32 = [](std::vector<uint8_t>* out, uint32_t v) {
+        for (int shift = 24; shift >= 0; shift -= 8) out->push_back(uint8_t(v >> shift));
+    };
+    auto chunk = [&](std::vector<uint8_t>* out, const char* type, const std::vector<uint8_t>& data) {
+        be32(out, uint32_t(data.size()));
+        out->insert(out->end(), type, type + 4);
+        out->insert(out->end(), data.begin(), data.end());
+        be32(out, 0);  // CRC: stb does not check it
+    };
+    std::vector<uint8_t> file = {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a};
+    chunk(&file, "IHDR", {0, 0, 0, 1, 0, 0, 0, 1, 8, 0, 0, 0, 0});  // 1x1, 8-bit grey
+    chunk(&file, "IDAT", {});
+    // zlib: header 0x78 0x01; a final stored block of 2 bytes (LEN 2,
+    // NLEN ~2); the row; Adler-32 of {0x00, 0x80}: a = 1 + 0 + 0x80 = 0x81,
+    // b = 1 + 0x81 = 0x82.
+    chunk(&file, "IDAT", {0x78, 0x01, 0x01, 0x02, 0x00, 0xfd, 0xff, 0x00, 0x80, 0x00, 0x82, 0x00, 0x81});
+    chunk(&file, "IEND", {});
+    return file;
+}
+
+TEST(RobustnessRegression, PngWithAnEmptyFirstIdatChunk) {
+    DeviceFixture f;
+    IDirect3DTexture9* texture = nullptr;
+    // No image data at all: invalid data, without undefined behaviour.
+    EXPECT_EQ(D3DXCreateTextureFromFileInMemory(f.device.get(), kPngEndingInAnEmptyIdat,
+                                                UINT(sizeof kPngEndingInAnEmptyIdat), &texture),
+              D3DXERR_INVALIDDATA);
+    EXPECT_EQ(texture, nullptr);
+
+    // The empty chunk before the data changes nothing: one grey texel.
+    const std::vector<uint8_t> file = GreyPngWithEmptyFirstIdat();
+    D3DXIMAGE_INFO info;
+    ASSERT_EQ(D3DXGetImageInfoFromFileInMemory(file.data(), UINT(file.size()), &info), D3D_OK);
+    EXPECT_EQ(info.Width, 1u);
+    EXPECT_EQ(info.Height, 1u);
+    EXPECT_EQ(info.ImageFileFormat, D3DXIFF_PNG);
+    ASSERT_EQ(D3DXCreateTextureFromFileInMemoryEx(f.device.get(), file.data(), UINT(file.size()), 1, 1, 1, 0,
+                                                  D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, D3DX_FILTER_NONE,
+                                                  D3DX_FILTER_NONE, 0, nullptr, nullptr, &texture),
+              D3D_OK);
+    ComPtr<IDirect3DTexture9> held(texture);
+    D3DLOCKED_RECT locked;
+    ASSERT_EQ(texture->LockRect(0, &locked, nullptr, D3DLOCK_READONLY), D3D_OK);
+    uint32_t texel = 0;
+    std::memcpy(&texel, locked.pBits, 4);
+    texture->UnlockRect(0);
+    EXPECT_EQ(texel, 0xff808080u);  // grey 0x80 in every channel, opaque
 }
 
 }  // namespace
