@@ -184,12 +184,21 @@ void ResetUpVertices() {
     std::memcpy(g_upVertices, pristine.data(), sizeof g_upVertices);
 }
 
+// A primitive count: small, or 32 bits of input. Counts soft9 accepts
+// (up to MaxPrimitiveCount, 0xFFFFF) are cut to 1023: a million primitives
+// on a stride-0 stream are a legal draw that takes seconds under the
+// sanitizers (the first run's timeout), not a hang.
+UINT PrimitiveCount(fuzz::InputReader& in) {
+    const UINT count = Small(in, 20);
+    return count <= 0xFFFFF ? count % 1024 : count;
+}
+
 void Draw(IDirect3DDevice9* device, fuzz::InputReader& in) {
     const D3DPRIMITIVETYPE type = D3DPRIMITIVETYPE(in.Byte() % 8);
     switch (in.Byte() % 4) {
     case 0: {
         const UINT start = Small(in, 32);
-        device->DrawPrimitive(type, start, Small(in, 20));
+        device->DrawPrimitive(type, start, PrimitiveCount(in));
         break;
     }
     case 1: {
@@ -197,7 +206,7 @@ void Draw(IDirect3DDevice9* device, fuzz::InputReader& in) {
         const UINT minIndex = Small(in, 16);
         const UINT vertices = Small(in, 32);
         const UINT start = Small(in, 64);
-        device->DrawIndexedPrimitive(type, baseVertex, minIndex, vertices, start, Small(in, 20));
+        device->DrawIndexedPrimitive(type, baseVertex, minIndex, vertices, start, PrimitiveCount(in));
         break;
     }
     case 2: {
