@@ -57,6 +57,12 @@ private:
     size_t offset_ = 0;
 };
 
+// Primitive counts soft9 accepts (up to MaxPrimitiveCount, 0xFFFFF) cut
+// to 1023, larger ones (refused) kept: a million primitives on a stride-0
+// stream are a legal draw that takes seconds under the sanitizers (the
+// first runs' timeouts), not a hang.
+inline UINT CapAcceptedPrimitiveCount(UINT count) { return count <= 0xFFFFF ? count % 1024 : count; }
+
 // A small texture of every kind the samplers take, for draws to read.
 inline IDirect3DTexture9* MakeCheckerTexture(IDirect3DDevice9* device) {
     IDirect3DTexture9* texture = nullptr;

@@ -184,14 +184,8 @@ void ResetUpVertices() {
     std::memcpy(g_upVertices, pristine.data(), sizeof g_upVertices);
 }
 
-// A primitive count: small, or 32 bits of input. Counts soft9 accepts
-// (up to MaxPrimitiveCount, 0xFFFFF) are cut to 1023: a million primitives
-// on a stride-0 stream are a legal draw that takes seconds under the
-// sanitizers (the first run's timeout), not a hang.
-UINT PrimitiveCount(fuzz::InputReader& in) {
-    const UINT count = Small(in, 20);
-    return count <= 0xFFFFF ? count % 1024 : count;
-}
+// A primitive count: small, or 32 bits of input (CapAcceptedPrimitiveCount).
+UINT PrimitiveCount(fuzz::InputReader& in) { return fuzz::CapAcceptedPrimitiveCount(Small(in, 20)); }
 
 void Draw(IDirect3DDevice9* device, fuzz::InputReader& in) {
     const D3DPRIMITIVETYPE type = D3DPRIMITIVETYPE(in.Byte() % 8);

@@ -128,7 +128,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const unsigned draws = 1 + in.Byte() % 4;
         for (unsigned d = 0; d < draws && in.Remaining() > 0; ++d) {
             const D3DPRIMITIVETYPE type = D3DPRIMITIVETYPE(in.Byte() % 8);
-            const UINT primitives = in.Byte() % 2 ? in.U32() : in.Byte() % 40;
+            const UINT primitives = fuzz::CapAcceptedPrimitiveCount(in.Byte() % 2 ? in.U32() : in.Byte() % 40);
             switch (in.Byte() % 4) {
             case 0: device->DrawPrimitive(type, in.Byte() % 2 ? in.U32() : in.Byte(), primitives); break;
             case 1: {
