@@ -113,8 +113,13 @@ bool HdrRunsTerminate(const uint8_t* data, size_t size) {
 // and refuses a file with a table that claims more; everything else is
 // left to stb.
 bool JpegHuffmanTablesFit(const uint8_t* data, size_t size) {
-    if (size < 2 || data[0] != 0xFF || data[1] != 0xD8) return true;  // not a JPEG
-    size_t at = 2;
+    // The start-of-image marker as stb reads every marker: 0xFF, any
+    // number of 0xFF fill bytes, the code (the d3dx_image fuzzer found a
+    // table past "FF FF D8", which an FF D8 test missed).
+    size_t at = 0;
+    while (at < size && data[at] == 0xFF) ++at;
+    if (at < 1 || at >= size || data[at] != 0xD8) return true;  // not a JPEG
+    ++at;
     while (at + 4 <= size) {
         if (data[at] != 0xFF) {  // entropy-coded data: skip to the next marker
             ++at;

@@ -50,6 +50,22 @@ TEST(RobustnessRegression, JpegHuffmanTableOfMoreThan256SymbolsIsInvalidData) {
     }
 }
 
+// d3dx_image fuzzer (finding 8): the same table after "FF FF D8". stb
+// reads the start-of-image marker as it reads every marker, skipping 0xFF
+// fill bytes, so this is a JPEG to it; the guard took it for another kind
+// of file. The fuzzer's minimized input: a DHT segment whose first table
+// counts 0xFE + 0x04 = 258 symbols (bytes past the end read as 0).
+TEST(RobustnessRegression, JpegHuffmanTableAfterFillBytesBeforeTheStartMarkerIsInvalidData) {
+    DeviceFixture f;
+    const uint8_t file[] = {0xFF, 0xFF, 0xD8, 0xFF, 0xC4, 0x00, 0xFE, 0x00, 0xFE, 0x04};
+    D3DXIMAGE_INFO info;
+    EXPECT_EQ(D3DXGetImageInfoFromFileInMemory(file, UINT(sizeof file), &info), D3DXERR_INVALIDDATA);
+    IDirect3DTexture9* texture = nullptr;
+    EXPECT_EQ(D3DXCreateTextureFromFileInMemory(f.device.get(), file, UINT(sizeof file), &texture),
+              D3DXERR_INVALIDDATA);
+    EXPECT_EQ(texture, nullptr);
+}
+
 // A table of exactly 256 symbols is legal and is left to the decoder (which
 // then finds no scan: still invalid data, but no out-of-bounds write).
 TEST(RobustnessRegression, JpegHuffmanTableOf256SymbolsIsNotRefusedForItsSize) {
