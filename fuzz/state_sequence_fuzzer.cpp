@@ -140,8 +140,9 @@ void ReadMatrix(fuzz::InputReader& in, D3DMATRIX* m) {
 }
 RECT ReadRect(fuzz::InputReader& in) {
     RECT rect;
-    rect.left = LONG(Small(in, 20)) - 2;
-    rect.top = LONG(Small(in, 20)) - 2;
+    // Unsigned arithmetic: a wild value near 2^31 must not overflow here.
+    rect.left = LONG(Small(in, 20) - 2u);
+    rect.top = LONG(Small(in, 20) - 2u);
     rect.right = LONG(Small(in, 20));
     rect.bottom = LONG(Small(in, 20));
     return rect;
@@ -196,7 +197,7 @@ void Draw(IDirect3DDevice9* device, fuzz::InputReader& in) {
         break;
     }
     case 1: {
-        const INT baseVertex = INT(Small(in, 16)) - 4;
+        const INT baseVertex = INT(Small(in, 16) - 4u);
         const UINT minIndex = Small(in, 16);
         const UINT vertices = Small(in, 32);
         const UINT start = Small(in, 64);
