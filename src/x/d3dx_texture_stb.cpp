@@ -182,6 +182,23 @@ bool CopyWithoutEmptyPngDataChunks(const uint8_t* data, size_t size, std::vector
     return dropped;
 }
 
+// stb_image 2.27 grows its PNG data buffer to an IDAT chunk's claimed
+// length before reading the chunk: a 300-byte file claiming a chunk of a
+// gigabyte made it allocate 2 GiB (d3dx_image fuzzer), and then fail, the
+// data not being there. A PNG with an IDAT longer than the rest of the file
+// is refused first: the same answer, without the allocation.
+bool PngDataChunksFit(const uint8_t* data, size_t size) {
+    static const uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+    if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return true;  // not a PNG
+    for (size_t at = 8; at + 8 <= size;) {
+        const size_t length = size_t(data[at]) << 24 | size_t(data[at + 1]) << 16 | size_t(data[at + 2]) << 8 |
+                              data[at + 3];
+        if (length > size - at - 8) return std::memcmp(data + at + 4, "IDAT", 4) != 0;
+        at += 12 + length;
+    }
+    return true;
+}
+
 }  // namespace
 
 bool StbImageInfo(const uint8_t* data, size_t size, int* width, int* height, int* channels, bool* isHdr) {
@@ -197,7 +214,7 @@ bool StbLoadRgba8(const uint8_t* data, size_t size, int* width, int* height, std
         data = cleaned.data();
         size = cleaned.size();
     }
-    if (!FitsInt(size) || !JpegHuffmanTablesFit(data, size)) return false;
+    if (!FitsInt(size) || !JpegHuffmanTablesFit(data, size) || !PngDataChunksFit(data, size)) return false;
     int channels = 0;
     stbi_uc* pixels = stbi_load_from_memory(data, int(size), width, height, &channels, 4);
     if (!pixels) return false;
@@ -212,7 +229,9 @@ bool StbLoadRgbaFloat(const uint8_t* data, size_t size, int* width, int* height,
         data = cleaned.data();
         size = cleaned.size();
     }
-    if (!FitsInt(size) || !HdrRunsTerminate(data, size) || !JpegHuffmanTablesFit(data, size)) return false;
+    if (!FitsInt(size) || !HdrRunsTerminate(data, size) || !JpegHuffmanTablesFit(data, size) ||
+        !PngDataChunksFit(data, size))
+        return false;
     int channels = 0;
     float* pixels = stbi_loadf_from_memory(data, int(size), width, height, &channels, 4);
     if (!pixels) return false;
