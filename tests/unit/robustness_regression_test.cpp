@@ -187,4 +187,22 @@ TEST(RobustnessRegression, PngWithAnEmptyFirstIdatChunk) {
     EXPECT_EQ(texel, 0xff808080u);  // grey 0x80 in every channel, opaque
 }
 
+// d3dx_image fuzzer (finding 9): a small PNG whose second IDAT claims
+// 0x5500001B bytes. Debian's stb_image 2.27 grew its data buffer to that
+// size (a 2 GiB realloc, over the fuzzer's memory limit) before finding
+// the data missing. The file is invalid data, now refused before stb
+// allocates (the allocation itself shows only under a memory limit, as in
+// the fuzzer).
+TEST(RobustnessRegression, PngWithAnIdatChunkLongerThanTheFileIsInvalidData) {
+    DeviceFixture f;
+    std::vector<uint8_t> file = {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a,
+                                 0x00, 0x00, 0x00, 0x0d, 'I', 'H', 'D', 'R', 0, 0, 0, 5, 0, 0, 0, 3, 8, 0, 0, 0, 0,
+                                 0, 0, 0, 0,                                           // IHDR's CRC (unchecked)
+                                 0x55, 0x00, 0x00, 0x1b, 'I', 'D', 'A', 'T', 0x78, 0x5e};  // 2 of 0x5500001B bytes
+    IDirect3DTexture9* texture = nullptr;
+    EXPECT_EQ(D3DXCreateTextureFromFileInMemory(f.device.get(), file.data(), UINT(file.size()), &texture),
+              D3DXERR_INVALIDDATA);
+    EXPECT_EQ(texture, nullptr);
+}
+
 }  // namespace
