@@ -113,8 +113,13 @@ bool HdrRunsTerminate(const uint8_t* data, size_t size) {
 // and refuses a file with a table that claims more; everything else is
 // left to stb.
 bool JpegHuffmanTablesFit(const uint8_t* data, size_t size) {
-    if (size < 2 || data[0] != 0xFF || data[1] != 0xD8) return true;  // not a JPEG
-    size_t at = 2;
+    // The start-of-image marker as stb reads every marker: 0xFF, any
+    // number of 0xFF fill bytes, the code (the d3dx_image fuzzer found a
+    // table past "FF FF D8", which an FF D8 test missed).
+    size_t at = 0;
+    while (at < size && data[at] == 0xFF) ++at;
+    if (at < 1 || at >= size || data[at] != 0xD8) return true;  // not a JPEG
+    ++at;
     while (at + 4 <= size) {
         if (data[at] != 0xFF) {  // entropy-coded data: skip to the next marker
             ++at;
@@ -146,6 +151,54 @@ bool JpegHuffmanTablesFit(const uint8_t* data, size_t size) {
     return true;
 }
 
+// stb_image 2.27 copies each PNG IDAT chunk into a buffer it allocates
+// only for a non-empty chunk: an empty first IDAT makes it memcpy to a
+// null pointer (undefined behaviour; UBSan, d3dx_image fuzzer). The image
+// data is the concatenation of the IDAT chunks' data (PNG, 11.2.4 IDAT),
+// so empty ones carry nothing: this copies a PNG without them, and
+// returns false (no copy needed) for other files and PNGs without one.
+bool CopyWithoutEmptyPngDataChunks(const uint8_t* data, size_t size, std::vector<uint8_t>* copy) {
+    static const uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+    if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return false;
+    copy->assign(data, data + 8);
+    bool dropped = false;
+    size_t at = 8;
+    // Chunks: a big-endian length, a 4-byte type, the data, a CRC (which
+    // stb reads after the data, so an empty IDAT at the very end of the
+    // file reaches the copy without one).
+    while (at + 8 <= size) {
+        const size_t length = size_t(data[at]) << 24 | size_t(data[at + 1]) << 16 | size_t(data[at + 2]) << 8 |
+                              data[at + 3];
+        if (length == 0 && std::memcmp(data + at + 4, "IDAT", 4) == 0) {
+            dropped = true;
+            at += std::min<size_t>(12, size - at);
+            continue;
+        }
+        if (at + 12 > size || length > size - at - 12) break;  // a truncated chunk: left to stb as it is
+        copy->insert(copy->end(), data + at, data + at + 12 + length);
+        at += 12 + length;
+    }
+    copy->insert(copy->end(), data + at, data + size);
+    return dropped;
+}
+
+// stb_image 2.27 grows its PNG data buffer to an IDAT chunk's claimed
+// length before reading the chunk: a 300-byte file claiming a chunk of a
+// gigabyte made it allocate 2 GiB (d3dx_image fuzzer), and then fail, the
+// data not being there. A PNG with an IDAT longer than the rest of the file
+// is refused first: the same answer, without the allocation.
+bool PngDataChunksFit(const uint8_t* data, size_t size) {
+    static const uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+    if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return true;  // not a PNG
+    for (size_t at = 8; at + 8 <= size;) {
+        const size_t length = size_t(data[at]) << 24 | size_t(data[at + 1]) << 16 | size_t(data[at + 2]) << 8 |
+                              data[at + 3];
+        if (length > size - at - 8) return std::memcmp(data + at + 4, "IDAT", 4) != 0;
+        at += 12 + length;
+    }
+    return true;
+}
+
 }  // namespace
 
 bool StbImageInfo(const uint8_t* data, size_t size, int* width, int* height, int* channels, bool* isHdr) {
@@ -156,7 +209,12 @@ bool StbImageInfo(const uint8_t* data, size_t size, int* width, int* height, int
 }
 
 bool StbLoadRgba8(const uint8_t* data, size_t size, int* width, int* height, std::vector<uint8_t>* rgba) {
-    if (!FitsInt(size) || !JpegHuffmanTablesFit(data, size)) return false;
+    std::vector<uint8_t> cleaned;
+    if (CopyWithoutEmptyPngDataChunks(data, size, &cleaned)) {
+        data = cleaned.data();
+        size = cleaned.size();
+    }
+    if (!FitsInt(size) || !JpegHuffmanTablesFit(data, size) || !PngDataChunksFit(data, size)) return false;
     int channels = 0;
     stbi_uc* pixels = stbi_load_from_memory(data, int(size), width, height, &channels, 4);
     if (!pixels) return false;
@@ -166,7 +224,14 @@ bool StbLoadRgba8(const uint8_t* data, size_t size, int* width, int* height, std
 }
 
 bool StbLoadRgbaFloat(const uint8_t* data, size_t size, int* width, int* height, std::vector<float>* rgba) {
-    if (!FitsInt(size) || !HdrRunsTerminate(data, size) || !JpegHuffmanTablesFit(data, size)) return false;
+    std::vector<uint8_t> cleaned;
+    if (CopyWithoutEmptyPngDataChunks(data, size, &cleaned)) {
+        data = cleaned.data();
+        size = cleaned.size();
+    }
+    if (!FitsInt(size) || !HdrRunsTerminate(data, size) || !JpegHuffmanTablesFit(data, size) ||
+        !PngDataChunksFit(data, size))
+        return false;
     int channels = 0;
     float* pixels = stbi_loadf_from_memory(data, int(size), width, height, &channels, 4);
     if (!pixels) return false;
