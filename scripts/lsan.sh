@@ -18,7 +18,9 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None -DSOFT9_BUILD_TESTS=ON -
 cmake --build "$build" ${SOFT9_BUILD_JOBS:+-j "$SOFT9_BUILD_JOBS"}
 # Leaks kept by system libraries (tests/sanitizers/lsan_suppressions.txt:
 # libdbus, which SDL's video start-up uses).
-export LSAN_OPTIONS="exitcode=68 suppressions=$PWD/tests/sanitizers/lsan_suppressions.txt ${LSAN_OPTIONS:-}"
+# allocator_may_return_null: soft9 answers a failed allocation with
+# E_OUTOFMEMORY (the resource limit tests ask for terabytes on purpose).
+export LSAN_OPTIONS="exitcode=68 allocator_may_return_null=1 suppressions=$PWD/tests/sanitizers/lsan_suppressions.txt ${LSAN_OPTIONS:-}"
 # SDL's window surface without its OpenGL-backed framebuffer: on X11 SDL
 # otherwise backs SDL_GetWindowSurface with a GL renderer, and Mesa's driver
 # leaves allocations at exit in libraries SDL unloads (LeakSanitizer can
