@@ -46,13 +46,9 @@ void WriteChannels(unsigned firstChannel, unsigned endChannel, const StageColors
 template <typename Value>
 void WriteChannelsSimd(unsigned firstChannel, unsigned endChannel, const StageColors* source1,
                        const StageColors* source2, StageColors& out, Value value) {
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    const __m128 zero = _mm_setzero_ps();
     auto channel = [&](const float* x1, const float* x2, float* result) {
-        __m128 v = value(x1 ? _mm_loadu_ps(x1) : zero, x2 ? _mm_loadu_ps(x2) : zero);
-        const __m128 high = _mm_cmplt_ps(one, v);
-        v = _mm_or_ps(_mm_and_ps(high, one), _mm_andnot_ps(high, v));
-        v = _mm_andnot_ps(_mm_cmplt_ps(v, zero), v);  // v < 0 (after the first select: v was < 0) -> +0
-        _mm_storeu_ps(result, v);
+        _mm_storeu_ps(result, ClampUnitLanes(value(x1 ? _mm_loadu_ps(x1) : zero, x2 ? _mm_loadu_ps(x2) : zero)));
     };
     // The cascade's two calls, color (r, g, b) and alpha, without the
     // per-channel Channel() lookups.

@@ -43,10 +43,13 @@ inline void SaturateFour(const float* in, float* out) {
 // 1 : v), so NaN stays NaN and -0 stays -0 (unlike SaturateFour).
 // MAXPS(a, b) is a > b ? a : b and MINPS(a, b) a < b ? a : b, so with the
 // constant as the first operand they are exactly those two selects.
+#if defined(__SSE2__)
+inline __m128 ClampUnitLanes(__m128 x) { return _mm_min_ps(_mm_set1_ps(1.0f), _mm_max_ps(_mm_setzero_ps(), x)); }
+#endif
+
 inline void ClampUnitFour(const float* in, float* out) {
 #if defined(__SSE2__)
-    const __m128 x = _mm_loadu_ps(in);
-    _mm_storeu_ps(out, _mm_min_ps(_mm_set1_ps(1.0f), _mm_max_ps(_mm_setzero_ps(), x)));
+    _mm_storeu_ps(out, ClampUnitLanes(_mm_loadu_ps(in)));
 #else
     for (unsigned i = 0; i < 4; ++i) {
         const float x = 0.0f > in[i] ? 0.0f : in[i];
@@ -59,8 +62,7 @@ inline void ClampUnitFour(const float* in, float* out) {
 // single product per lane, then ClampUnitFour's selects).
 inline void MultiplyClampUnitFour(const float* a, const float* b, float* out) {
 #if defined(__SSE2__)
-    const __m128 x = _mm_mul_ps(_mm_loadu_ps(a), _mm_loadu_ps(b));
-    _mm_storeu_ps(out, _mm_min_ps(_mm_set1_ps(1.0f), _mm_max_ps(_mm_setzero_ps(), x)));
+    _mm_storeu_ps(out, ClampUnitLanes(_mm_mul_ps(_mm_loadu_ps(a), _mm_loadu_ps(b))));
 #else
     float products[4];
     for (unsigned i = 0; i < 4; ++i) products[i] = a[i] * b[i];
