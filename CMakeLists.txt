@@ -29,6 +29,35 @@ file(GLOB_RECURSE SOFT9_SOURCES CONFIGURE_DEPENDS
 # One set of objects, two libraries: the shared libsoft9 that programs link
 # (only the API exported) and a static copy the unit tests link, so that they
 # can test internal modules (formats, clear, scheduling) directly.
+# The shader JIT (src/core/shader/shader_jit*, docs/architecture.md): LLVM
+# 15's ORC LLJIT from llvm-15-dev, linked as the shared libLLVM-15. Without
+# it the interpreter runs every shader.
+find_package(LLVM 15 CONFIG QUIET HINTS /usr/lib/llvm-15/lib/cmake/llvm)
+if(LLVM_FOUND)
+  find_library(SOFT9_LLVM_LIBRARY NAMES LLVM-15 LLVM HINTS ${LLVM_LIBRARY_DIR} NO_DEFAULT_PATH)
+endif()
+if(SOFT9_LLVM_LIBRARY)
+  set(SOFT9_SHADER_JIT_DEFAULT ON)
+else()
+  set(SOFT9_SHADER_JIT_DEFAULT OFF)
+endif()
+option(SOFT9_SHADER_JIT "Compile pixel shaders with LLVM 15 (llvm-15-dev)" ${SOFT9_SHADER_JIT_DEFAULT})
+if(SOFT9_SHADER_JIT AND NOT SOFT9_LLVM_LIBRARY)
+  message(WARNING "soft9: SOFT9_SHADER_JIT needs LLVM 15 (llvm-15-dev): built without the shader JIT")
+  set(SOFT9_SHADER_JIT OFF)
+endif()
+set(SOFT9_JIT_LLVM_SOURCES
+  ${PROJECT_SOURCE_DIR}/src/core/shader/shader_jit_compiler.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/shader/shader_jit_runtime.cpp)
+if(SOFT9_SHADER_JIT)
+  # Only the files that talk to LLVM see its headers.
+  set_source_files_properties(${SOFT9_JIT_LLVM_SOURCES} PROPERTIES COMPILE_OPTIONS "-isystem;${LLVM_INCLUDE_DIRS}")
+  set_source_files_properties(src/core/shader/shader_jit.cpp PROPERTIES COMPILE_DEFINITIONS SOFT9_HAVE_SHADER_JIT=1)
+  set(SOFT9_JIT_LIBRARIES ${SOFT9_LLVM_LIBRARY})
+else()
+  list(REMOVE_ITEM SOFT9_SOURCES ${SOFT9_JIT_LLVM_SOURCES})
+  set(SOFT9_JIT_LIBRARIES)
+endif()
 add_library(soft9_objects OBJECT ${SOFT9_SOURCES})
 target_include_directories(soft9_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
@@ -58,12 +87,12 @@ add_library(soft9::soft9 ALIAS soft9)
 target_include_directories(soft9 PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(soft9 PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-target_link_libraries(soft9 PRIVATE PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(soft9 PRIVATE PNG::PNG Threads::Threads ${CMAKE_DL_LIBS} ${SOFT9_JIT_LIBRARIES})
 target_link_options(soft9 PRIVATE -Wl,--no-undefined)
 
 add_library(soft9_internal STATIC $<TARGET_OBJECTS:soft9_objects>)
 target_include_directories(soft9_internal PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(soft9_internal PUBLIC PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(soft9_internal PUBLIC PNG::PNG Threads::Threads ${CMAKE_DL_LIBS} ${SOFT9_JIT_LIBRARIES})
 
 # ---- libsoft9x: the D3DX9 subset (shader assembler and disassembler) -----
 file(GLOB SOFT9X_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/x/*.cpp)

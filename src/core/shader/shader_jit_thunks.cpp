@@ -1,0 +1,75 @@
+// The thunks compiled routines call (shader_jit_thunks.h). Each is the
+// interpreter's own formula over the 16 lanes: Interpreter::Sample for the
+// texture reads, shader_math for the library maths.
+#include "core/shader/shader_jit_thunks.h"
+
+#include "core/shader/shader_math.h"
+#include "core/texture/sample_quad.h"
+
+#include <cmath>
+
+extern "C" {
+
+void soft9_jit_sample(const soft9::ShaderJitArgs* args, uint32_t stage, uint32_t mode, const float* coords,
+                      const float* extra, float* out) {
+    using namespace soft9;
+    const SamplerSetup* setup = args->samplers && stage < args->samplerCount ? args->samplers[stage] : nullptr;
+    for (unsigned q = 0; q < kShaderLanes; q += 4) {
+        Float4 texel[4] = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
+        if (setup && ((args->exec >> q) & 0xF)) {
+            const float* u = coords + q;
+            const float* v = coords + kShaderLanes + q;
+            const float* w = coords + 2 * kShaderLanes + q;
+            switch (LodInput(mode)) {
+            case LodInput::Implicit: SampleQuad(*setup, u, v, w, texel); break;
+            case LodInput::Bias: SampleQuadBias(*setup, u, v, w, extra + q, texel); break;
+            case LodInput::Explicit: SampleQuadLod(*setup, u, v, w, extra + q, texel); break;
+            }
+        }
+        for (unsigned i = 0; i < 4; ++i) {
+            out[q + i] = texel[i].r;
+            out[kShaderLanes + q + i] = texel[i].g;
+            out[2 * kShaderLanes + q + i] = texel[i].b;
+            out[3 * kShaderLanes + q + i] = texel[i].a;
+        }
+    }
+}
+
+void soft9_jit_log2(float* v) {
+    for (unsigned l = 0; l < soft9::kShaderLanes; ++l) v[l] = soft9::shader_math::Log2(v[l]);
+}
+
+void soft9_jit_exp2(float* v) {
+    for (unsigned l = 0; l < soft9::kShaderLanes; ++l) v[l] = soft9::shader_math::Exp2(v[l]);
+}
+
+void soft9_jit_pow(float* x, const float* y) {
+    for (unsigned l = 0; l < soft9::kShaderLanes; ++l) x[l] = soft9::shader_math::Pow(x[l], y[l]);
+}
+
+void soft9_jit_sincos(const float* x, float* cosine, float* sine) {
+    for (unsigned l = 0; l < soft9::kShaderLanes; ++l) {
+        cosine[l] = std::cos(x[l]);
+        sine[l] = std::sin(x[l]);
+    }
+}
+
+}  // extern "C"
+
+namespace soft9 {
+namespace shader_jit {
+
+const Thunk* Thunks(unsigned* count) {
+    static const Thunk thunks[] = {
+        {"soft9_jit_sample", reinterpret_cast<void*>(&soft9_jit_sample)},
+        {"soft9_jit_log2", reinterpret_cast<void*>(&soft9_jit_log2)},
+        {"soft9_jit_exp2", reinterpret_cast<void*>(&soft9_jit_exp2)},
+        {"soft9_jit_pow", reinterpret_cast<void*>(&soft9_jit_pow)},
+        {"soft9_jit_sincos", reinterpret_cast<void*>(&soft9_jit_sincos)},
+    };
+    *count = sizeof thunks / sizeof thunks[0];
+    return thunks;
+}
+
+}  // namespace shader_jit
+}  // namespace soft9
