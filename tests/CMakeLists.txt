@@ -10,6 +10,13 @@ target_compile_options(soft9_unit_tests PRIVATE ${SOFT9_WARNINGS})
 target_link_libraries(soft9_unit_tests PRIVATE soft9x_internal soft9_internal GTest::gtest GTest::gtest_main PNG::PNG Threads::Threads)
 gtest_discover_tests(soft9_unit_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SOFT9_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/output")
+# The default run renders pixel shaders through the shader JIT where the
+# build has it; this one renders the shader and image tests again in the
+# interpreter alone (SOFT9_SHADER_JIT=0), so both paths draw every scene.
+add_test(NAME unit.interpreter_only
+  COMMAND soft9_unit_tests "--gtest_filter=*Shader*:*Seed*:*Render*:MultipleRenderTargets*:Multisample*:RobustAccess*:-ShaderJitTest.*")
+set_tests_properties(unit.interpreter_only PROPERTIES
+  ENVIRONMENT "SOFT9_SHADER_JIT=0;SOFT9_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/output_interpreter")
 
 # The multithreaded stress test (tests/stress): four threads on one
 # D3DCREATE_MULTITHREADED device for many rounds. Not in the default build or
