@@ -1,5 +1,6 @@
 // The shader JIT (core/shader/shader_jit.h) against the interpreter, its
-// reference: programs that cover every instruction the JIT compiles, source
+// reference: pixel and vertex programs that cover every instruction the JIT
+// compiles, source
 // swizzles and modifiers, write masks, _sat, def'd and device constants,
 // texld / texldp / texldb / texldl with real textures, texkill, oC0-oC3
 // and oDepth, run over batches of random inputs (NaN, infinities, -0 and
@@ -158,6 +159,34 @@ void ExpectSamePaths(const std::shared_ptr<const ShaderProgram>& program, const 
         }
         ASSERT_TRUE(SameLanes(interpreted.depth, jitted.depth, kShaderLanes)) << "batch " << n << " oDepth";
         ASSERT_EQ(interpreted.killed, jitted.killed) << "batch " << n << " texkill";
+    }
+}
+
+// The same for a vertex program: 16 vertices (or fewer) through both paths,
+// every output compared.
+void ExpectSameVertexPaths(const std::shared_ptr<const ShaderProgram>& program, const SamplerSetup* const* samplers,
+                           bool coordinates = false, unsigned batches = 24) {
+    ASSERT_TRUE(program);
+    if (!ShaderJitBuiltIn()) GTEST_SKIP() << "built without the shader JIT";
+    std::mt19937 rng(4321);
+    const uint32_t masks[] = {0xFFFFu, 0x7FFFu, 0x0007u, 0x0001u};
+    const size_t outputs = InterfaceOf(*program).outputs.size();
+    for (unsigned n = 0; n < batches; ++n) {
+        Inputs in = RandomInputs(*program, rng, coordinates, masks[n % 4 == 3 ? 1 + (n / 4) % 3 : 0]);
+        const ShaderConstants k = ConstantsOf(in);
+        std::vector<LaneVec4> interpretedOut(std::max<size_t>(outputs, 1)), jittedOut(interpretedOut.size());
+        ShaderBatch interpreted = in.batch, jitted = in.batch;
+        interpreted.inputs = jitted.inputs = in.registers.data();
+        interpreted.outputs = interpretedOut.data();
+        jitted.outputs = jittedOut.data();
+        RunShaderInterpreted(*program, k, samplers, &interpreted);
+        ASSERT_TRUE(RunShaderJitted(*program, k, samplers, &jitted)) << "the JIT did not take the program";
+        for (size_t o = 0; o < outputs; ++o) {
+            for (unsigned c = 0; c < 4; ++c) {
+                ASSERT_TRUE(SameLanes(interpretedOut[o].c[c], jittedOut[o].c[c], kShaderLanes))
+                    << "batch " << n << " output " << o << " component " << c;
+            }
+        }
     }
 }
 
@@ -345,6 +374,52 @@ TEST(ShaderJitTest, Texkill) {
                     nullptr);
 }
 
+TEST(ShaderJitTest, VertexShaderArithmetic) {
+    ExpectSameVertexPaths(Assemble("vs_2_0\ndcl_position v0\ndcl_normal v1\ndcl_texcoord0 v2\n"
+                                   "def c20, 0.5, -1.5, 2, 0\n"
+                                   "m4x4 oPos, v0, c0\n"
+                                   "slt r0, v1, v2.yzwx\n"
+                                   "sge r1, -v1, c4\n"
+                                   "sgn r2, v2, r0, r1\n"
+                                   "mad oT0, r0, r1, r2\n"
+                                   "lit oT1, v1\n"
+                                   "dst oT2, v1, v2\n"
+                                   "expp r3, v2.x\n"
+                                   "logp r3.y, v2.y\n"
+                                   "exp r3.z, v1.w\n"
+                                   "log r3.w, v0.z\n"
+                                   "mov oT3, r3\n"
+                                   "nrm r4.xyz, v1\n"
+                                   "dp3 oD0, r4, c5\n"
+                                   "frc oD1, v2\n"
+                                   "mul oFog, v0.w, c20.x\n"
+                                   "max oPts, v1.x, c20.w\n"),
+                          nullptr);
+    // vs_1_1: expp's four components and lit's clamped power.
+    ExpectSameVertexPaths(Assemble("vs_1_1\ndcl_position v0\ndcl_normal v1\n"
+                                   "def c20, 0.5, 200, -200, 1\n"
+                                   "m4x4 oPos, v0, c0\n"
+                                   "expp oT0, v1.x\n"
+                                   "mul r0, v1, c20.yyzz\n"
+                                   "lit oT1, r0\n"
+                                   "lit oT2, v0\n"
+                                   "rcp oT3, v1.y\n"
+                                   "rsq oT4, v1.z\n"),
+                          nullptr);
+}
+
+TEST(ShaderJitTest, VertexTextureReads) {
+    JitTextures textures;
+    ExpectSameVertexPaths(Assemble("vs_3_0\ndcl_position v0\ndcl_texcoord0 v1\ndcl_2d s0\ndcl_2d s1\n"
+                                   "dcl_position o0\ndcl_texcoord0 o1\ndcl_texcoord1 o2.xy\ndcl_texcoord2 o2.zw\n"
+                                   "mov o0, v0\n"
+                                   "texldl o1, v1, s0\n"
+                                   "texldl r0, v1.yxzw, s1\n"
+                                   "mov o2.xy, r0.zw\n"
+                                   "mov o2.zw, r0.xy\n"),
+                          textures.samplers(), true);
+}
+
 TEST(ShaderJitTest, ProgramsWithFlowControlRunInTheInterpreter) {
     auto program = Assemble("ps_3_0\ndcl_texcoord0 v0\ndefi i0, 3, 0, 0, 0\n"
                             "mov r0, c20\n"
@@ -361,7 +436,13 @@ TEST(ShaderJitTest, ProgramsWithFlowControlRunInTheInterpreter) {
     RunShaderInterpreted(*program, ConstantsOf(in), nullptr, &interpreted);
     RunShader(*program, ConstantsOf(in), nullptr, &chosen);
     EXPECT_EQ(0, std::memcmp(&interpreted.color[0], &chosen.color[0], sizeof chosen.color[0]));
-    // ps_1_x too.
+    // ps_1_x, and a vertex shader with a0, too.
+    auto mova = Assemble("vs_2_0\ndcl_position v0\nmova a0.x, v0.x\nmov oPos, c[a0.x + 2]\n");
+    ASSERT_TRUE(mova);
+    std::vector<LaneVec4> outputs(InterfaceOf(*mova).outputs.size() + 1);
+    ShaderBatch vertices = in.batch;
+    vertices.outputs = outputs.data();
+    EXPECT_FALSE(RunShaderJitted(*mova, ConstantsOf(in), nullptr, &vertices));
     auto ps11 = Assemble("ps_1_1\ntex t0\nmov r0, t0\n");
     ASSERT_TRUE(ps11);
     ShaderBatch batch = in.batch;

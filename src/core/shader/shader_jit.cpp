@@ -32,18 +32,22 @@ bool Refuse(std::string* why, const char* what) {
     return false;
 }
 
-// The instructions of ps_2_0 / ps_2_x / ps_3_0 without flow control,
-// predication (setp) and texldd (the vertex-shader-only ones, slt, sge,
-// sgn, expp, logp, lit, dst, mova, are not valid in a pixel shader).
-bool SupportedOpcode(unsigned opcode) {
+// The instructions of vs_1_1-3_0 and ps_2_0-3_0 but flow control,
+// predication (setp), mova and texldd; the texture ops of pixel shaders
+// and texldl.
+bool SupportedOpcode(unsigned opcode, bool pixel) {
     switch (opcode) {
+    case D3DSIO_TEX: case D3DSIO_TEXKILL: case D3DSIO_DSX: case D3DSIO_DSY:
+        return pixel;
+    case D3DSIO_SLT: case D3DSIO_SGE: case D3DSIO_SGN: case D3DSIO_LIT: case D3DSIO_DST: case D3DSIO_EXPP:
+    case D3DSIO_LOGP:
+        return !pixel;
     case D3DSIO_NOP: case D3DSIO_DCL: case D3DSIO_DEF: case D3DSIO_DEFI: case D3DSIO_DEFB:
     case D3DSIO_MOV: case D3DSIO_ADD: case D3DSIO_SUB: case D3DSIO_MUL: case D3DSIO_MAD: case D3DSIO_LRP:
     case D3DSIO_MIN: case D3DSIO_MAX: case D3DSIO_ABS: case D3DSIO_FRC: case D3DSIO_CMP: case D3DSIO_DP3:
     case D3DSIO_DP4: case D3DSIO_DP2ADD: case D3DSIO_M4x4: case D3DSIO_M4x3: case D3DSIO_M3x4: case D3DSIO_M3x3:
     case D3DSIO_M3x2: case D3DSIO_RCP: case D3DSIO_RSQ: case D3DSIO_LOG: case D3DSIO_EXP:
-    case D3DSIO_POW: case D3DSIO_NRM: case D3DSIO_CRS: case D3DSIO_SINCOS: case D3DSIO_DSX: case D3DSIO_DSY:
-    case D3DSIO_TEX: case D3DSIO_TEXLDL: case D3DSIO_TEXKILL:
+    case D3DSIO_POW: case D3DSIO_NRM: case D3DSIO_CRS: case D3DSIO_SINCOS: case D3DSIO_TEXLDL:
         return true;
     default:
         return false;
@@ -70,10 +74,11 @@ bool SupportedSource(const IrSource& s) {
 }  // namespace
 
 bool ShaderJitSupports(const ShaderProgramData& p, std::string* why) {
-    if (!p.io.version.pixel) return Refuse(why, "vertex shaders run in the interpreter");
-    if (p.io.version.major < 2 || p.ps1x) return Refuse(why, "ps_1_x runs in the interpreter");
+    const bool pixel = p.io.version.pixel;
+    if (pixel && (p.io.version.major < 2 || p.ps1x)) return Refuse(why, "ps_1_x runs in the interpreter");
     for (const IrOp& op : p.ops) {
-        if (!SupportedOpcode(op.opcode)) return Refuse(why, "an instruction the JIT does not compile (flow control?)");
+        if (!SupportedOpcode(op.opcode, pixel))
+            return Refuse(why, "an instruction the JIT does not compile (flow control?)");
         if (op.predicated) return Refuse(why, "predication");
         if (op.coissue) return Refuse(why, "co-issue");
         if (op.dst.kind != IrDestKind::None && op.dst.kind != IrDestKind::Lane) return Refuse(why, "a0 / p0 written");
@@ -92,7 +97,8 @@ std::unique_ptr<ShaderJitRoutine> CompileShaderJit(const ShaderProgramData&) { r
 
 bool RunShaderJit(const ShaderJitRoutine& routine, const ShaderProgramData& p, const ShaderConstants& k,
                   const SamplerSetup* const* samplers, ShaderBatch* batch) {
-    if (!batch->inputs) return false;
+    const bool pixel = p.io.version.pixel;
+    if (!batch->inputs || (!pixel && !batch->outputs)) return false;
     // The constants the routine reads, as the interpreter's ConstantValue /
     // IntValue / BoolValue give them (def'd floats are in the code).
     constexpr size_t kLocalRows = 64;
@@ -131,11 +137,12 @@ bool RunShaderJit(const ShaderJitRoutine& routine, const ShaderProgramData& p, c
     args.face = batch->face;
     args.depth = batch->depth;
     args.color = batch->color;
+    args.outputs = batch->outputs;
     args.constants = table;
     args.samplers = samplers;
     args.exec = batch->laneMask & ((1u << kShaderLanes) - 1);
     args.killed = 0;
-    args.samplerCount = 16;
+    args.samplerCount = pixel ? 16 : 4;
     routine.entry(&args);
     batch->killed = args.killed;
     return true;

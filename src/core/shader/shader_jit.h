@@ -1,9 +1,9 @@
-// The shader JIT (issue 9 point 3): straight-line pixel-shader programs
-// compiled by LLVM (ORC LLJIT) into one native routine per program that does
-// what Interpreter::Run does over one batch, bit for bit. The interpreter
-// stays the reference and the fallback: programs the JIT does not take
-// (flow control, predication, relative addressing, ps_1_x, vertex shaders,
-// texldd) and builds without LLVM run there.
+// The shader JIT (issue 9 point 3): straight-line shader programs (ps_2_0+,
+// vs_1_1+) compiled by LLVM (ORC LLJIT) into one native routine per program
+// that does what RunShaderProgram / Interpreter::Run do over one batch, bit
+// for bit. The interpreter stays the reference and the fallback: programs
+// the JIT does not take (flow control, predication, relative addressing,
+// a0, ps_1_x, texldd) and builds without LLVM run there.
 //
 // The pieces: shader_jit_compiler.cpp (the IR to LLVM IR translation),
 // shader_jit_runtime.cpp (the LLJIT instance, compiling and freeing
@@ -28,11 +28,12 @@ struct ShaderJitArgs {
     const float* face;         // ShaderBatch::face
     float* depth;              // ShaderBatch::depth: in, and out when the program writes oDepth
     LaneVec4* color;           // ShaderBatch::color, [4]
+    LaneVec4* outputs;         // ShaderBatch::outputs (vertex shaders)
     const float* constants;    // the constant table, [row][4] (ShaderJitRoutine::constants)
     const SamplerSetup* const* samplers;
     uint32_t exec;    // the lanes that run (ShaderBatch::laneMask)
     uint32_t killed;  // out: the lanes texkill discarded (of exec)
-    uint32_t samplerCount;  // 16 for pixel shaders
+    uint32_t samplerCount;  // 16 for pixel shaders, 4 for vertex shaders (D3DVERTEXTEXTURESAMPLER0-3)
 };
 
 using ShaderJitEntry = void (*)(ShaderJitArgs*);
@@ -69,7 +70,8 @@ bool ShaderJitSupports(const ShaderProgramData& program, std::string* why = null
 std::unique_ptr<ShaderJitRoutine> CompileShaderJit(const ShaderProgramData& program);
 
 // Runs one batch through the routine; false (nothing run) where the batch
-// is one the routine does not take (no inputs).
+// is one the routine does not take (no inputs; a vertex batch without
+// outputs).
 bool RunShaderJit(const ShaderJitRoutine& routine, const ShaderProgramData& program,
                   const ShaderConstants& constants, const SamplerSetup* const* samplers, ShaderBatch* batch);
 

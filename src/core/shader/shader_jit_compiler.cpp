@@ -23,6 +23,7 @@
 #include "core/shader/shader_jit_llvm.h"
 
 #include "core/shader/shader_jit_thunks.h"
+#include "core/shader/shader_math.h"
 
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/DerivedTypes.h>
@@ -154,9 +155,11 @@ llvm::Value* Translator::Initial(unsigned slot, unsigned c) {
                 v = LoadLanes(inputs_, i * sizeof(LaneVec4) + c * kShaderLanes * sizeof(float));
         }
     }
-    if (p_.positionSlot == int(slot) && c < 2) v = LoadLanes(position_, c * kShaderLanes * sizeof(float));
-    if (p_.faceSlot == int(slot)) v = LoadLanes(face_, 0);
-    if (p_.depthSlot == int(slot) && c == 0) v = LoadLanes(depth_, 0);
+    if (p_.io.version.pixel) {
+        if (p_.positionSlot == int(slot) && c < 2) v = LoadLanes(position_, c * kShaderLanes * sizeof(float));
+        if (p_.faceSlot == int(slot)) v = LoadLanes(face_, 0);
+        if (p_.depthSlot == int(slot) && c == 0) v = LoadLanes(depth_, 0);
+    }
     return v ? v : Zero();
 }
 
@@ -247,6 +250,18 @@ bool Translator::Arithmetic(const IrOp& op, const Vec4* s, Vec4& r, unsigned* ma
     case D3DSIO_MAX:  // s0 >= s1 ? s0 : s1
         perComponent([&](unsigned c) { return Select(b_.CreateFCmpOGE(s[0][c], s[1][c]), s[0][c], s[1][c]); });
         return true;
+    case D3DSIO_SLT:
+        perComponent([&](unsigned c) { return Select(b_.CreateFCmpOLT(s[0][c], s[1][c]), one, Zero()); });
+        return true;
+    case D3DSIO_SGE:
+        perComponent([&](unsigned c) { return Select(b_.CreateFCmpOGE(s[0][c], s[1][c]), one, Zero()); });
+        return true;
+    case D3DSIO_SGN:  // x > 0 ? 1 : (x < 0 ? -1 : 0)
+        perComponent([&](unsigned c) {
+            return Select(b_.CreateFCmpOGT(s[0][c], Zero()), one,
+                          Select(b_.CreateFCmpOLT(s[0][c], Zero()), Splat(-1.0f), Zero()));
+        });
+        return true;
     case D3DSIO_ABS: perComponent([&](unsigned c) { return Fabs(s[0][c]); }); return true;
     case D3DSIO_FRC:  // x - floor(x)
         perComponent([&](unsigned c) {
@@ -283,6 +298,44 @@ bool Translator::Arithmetic(const IrOp& op, const Vec4* s, Vec4& r, unsigned* ma
     }
     case D3DSIO_LOG: replicate(Thunk1("soft9_jit_log2", s[0][3])); return true;
     case D3DSIO_EXP: replicate(Thunk1("soft9_jit_exp2", s[0][3])); return true;
+    case D3DSIO_LOGP: replicate(Thunk1("soft9_jit_log2", s[0][3])); return true;
+    case D3DSIO_EXPP:
+        if (p_.io.version.major < 2) {
+            // vs_1_1: (2^floor(x), x - floor(x), 2^x, 1).
+            llvm::Value* x = s[0][3];
+            llvm::Value* f = b_.CreateUnaryIntrinsic(llvm::Intrinsic::floor, x);
+            r[0] = Thunk1("soft9_jit_exp2", f);
+            r[1] = b_.CreateFSub(x, f);
+            r[2] = Thunk1("soft9_jit_exp2", x);
+            r[3] = one;
+        } else {
+            replicate(Thunk1("soft9_jit_exp2", s[0][3]));
+        }
+        return true;
+    case D3DSIO_LIT: {
+        // (1, x > 0 ? x : 0, x > 0 && y > 0 ? y^power : 0, 1), power = w
+        // clamped to +-kLitMaxPower as std::min(k, std::max(-k, w)).
+        llvm::Value *x = s[0][0], *y = s[0][1], *w = s[0][3];
+        const float k = shader_math::kLitMaxPower;
+        llvm::Value* low = Select(b_.CreateFCmpOLT(Splat(-k), w), w, Splat(-k));
+        llvm::Value* power = Select(b_.CreateFCmpOLT(low, Splat(k)), low, Splat(k));
+        StoreLanes(y, extra_, 0);
+        StoreLanes(power, coords_, 0);
+        b_.CreateCall(Callee("soft9_jit_lit_pow", llvm::FunctionType::get(b_.getVoidTy(), {ptr_, ptr_}, false)),
+                      {extra_, coords_});
+        llvm::Value* positive = b_.CreateFCmpOGT(x, Zero());
+        r[0] = one;
+        r[1] = Select(positive, x, Zero());
+        r[2] = Select(b_.CreateAnd(positive, b_.CreateFCmpOGT(y, Zero())), LoadLanes(extra_, 0), Zero());
+        r[3] = one;
+        return true;
+    }
+    case D3DSIO_DST:  // (1, s0.y * s1.y, s0.z, s1.w)
+        r[0] = one;
+        r[1] = b_.CreateFMul(s[0][1], s[1][1]);
+        r[2] = s[0][2];
+        r[3] = s[1][3];
+        return true;
     case D3DSIO_POW: {
         StoreLanes(s[0][3], extra_, 0);
         StoreLanes(s[1][3], coords_, 0);
@@ -430,7 +483,7 @@ bool Translator::Run(const std::string& name, std::string* error) {
     // lanes outside the mask at their starting value.
     llvm::Value* running = b_.CreateBitCast(b_.CreateTrunc(exec_, i16_), mask16_);
     llvm::Value* color = ArgPointer(offsetof(ShaderJitArgs, color));
-    for (unsigned t = 0; t < 4; ++t) {
+    for (unsigned t = 0; t < 4 && p_.io.version.pixel; ++t) {
         if (p_.colorSlot[t] < 0) continue;
         const unsigned slot = unsigned(p_.colorSlot[t]);
         for (unsigned c = 0; c < 4; ++c) {
@@ -438,7 +491,17 @@ bool Translator::Run(const std::string& name, std::string* error) {
             StoreLanes(v, color, (t * 4 + c) * kShaderLanes * sizeof(float));
         }
     }
-    if (p_.io.writesDepth && p_.depthSlot >= 0) {
+    if (!p_.io.version.pixel) {
+        llvm::Value* outputs = ArgPointer(offsetof(ShaderJitArgs, outputs));
+        for (size_t i = 0; i < p_.outputSlots.size(); ++i) {
+            const unsigned slot = p_.outputSlots[i].slot;
+            for (unsigned c = 0; c < 4; ++c) {
+                llvm::Value* v = slot < p_.laneRegisters ? Select(running, Read(slot, c), Initial(slot, c)) : Zero();
+                StoreLanes(v, outputs, (i * 4 + c) * kShaderLanes * sizeof(float));
+            }
+        }
+    }
+    if (p_.io.version.pixel && p_.io.writesDepth && p_.depthSlot >= 0) {
         const unsigned slot = unsigned(p_.depthSlot);
         llvm::Value* v = slot < p_.laneRegisters ? Select(running, Read(slot, 0), Initial(slot, 0)) : Zero();
         StoreLanes(v, depth_, 0);

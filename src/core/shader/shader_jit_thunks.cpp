@@ -47,6 +47,10 @@ void soft9_jit_pow(float* x, const float* y) {
     for (unsigned l = 0; l < soft9::kShaderLanes; ++l) x[l] = soft9::shader_math::Pow(x[l], y[l]);
 }
 
+void soft9_jit_lit_pow(float* y, const float* power) {
+    for (unsigned l = 0; l < soft9::kShaderLanes; ++l) y[l] = std::pow(y[l], power[l]);
+}
+
 void soft9_jit_sincos(const float* x, float* cosine, float* sine) {
     for (unsigned l = 0; l < soft9::kShaderLanes; ++l) {
         cosine[l] = std::cos(x[l]);
@@ -65,6 +69,7 @@ const Thunk* Thunks(unsigned* count) {
         {"soft9_jit_log2", reinterpret_cast<void*>(&soft9_jit_log2)},
         {"soft9_jit_exp2", reinterpret_cast<void*>(&soft9_jit_exp2)},
         {"soft9_jit_pow", reinterpret_cast<void*>(&soft9_jit_pow)},
+        {"soft9_jit_lit_pow", reinterpret_cast<void*>(&soft9_jit_lit_pow)},
         {"soft9_jit_sincos", reinterpret_cast<void*>(&soft9_jit_sincos)},
     };
     *count = sizeof thunks / sizeof thunks[0];

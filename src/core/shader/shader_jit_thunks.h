@@ -18,6 +18,7 @@ void soft9_jit_sample(const soft9::ShaderJitArgs* args, uint32_t stage, uint32_t
 void soft9_jit_log2(float* v);                  // in place: shader_math::Log2
 void soft9_jit_exp2(float* v);                  // in place: shader_math::Exp2
 void soft9_jit_pow(float* x, const float* y);   // x = shader_math::Pow(x, y)
+void soft9_jit_lit_pow(float* y, const float* power);  // y = std::pow(y, power) (lit: no |y|)
 void soft9_jit_sincos(const float* x, float* cosine, float* sine);  // std::cos, std::sin
 
 }  // extern "C"
