@@ -8,7 +8,7 @@ set -euo pipefail
 # libstb-dev: the image decoders of D3DX's texture files; libfreetype-dev
 # and fonts-dejavu-core: ID3DXFont's rasterizer and its fonts; libimgui-dev:
 # Dear ImGui and its backends' sources (samples/imgui_demo); llvm-15-dev:
-# LLVM's ORC JIT (the shared libLLVM-15), which compiles pixel shaders
+# LLVM's ORC JIT (the shared libLLVM-15), which compiles shaders
 # (src/core/shader/shader_jit*; without it the interpreter runs them).
 build_packages="cmake ninja-build g++ gcc pkg-config libpng-dev zlib1g-dev libsdl2-dev libstb-dev libfreetype-dev fonts-dejavu-core libimgui-dev llvm-15-dev"
 # The tests also need GoogleTest, clang (warning checks of the headers),
