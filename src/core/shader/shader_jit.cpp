@@ -117,7 +117,8 @@ bool RunShaderJit(const ShaderJitRoutine& routine, const ShaderProgramData& p, c
         const unsigned n = c.index;
         switch (c.kind) {
         case ShaderJitConstant::Float:
-            for (unsigned i = 0; i < 4; ++i) out[i] = k.f && n < k.fCount ? k.f[n][i] : 0.0f;
+            if (k.f && n < k.fCount) std::memcpy(out, k.f[n], 4 * sizeof(float));
+            else std::memset(out, 0, 4 * sizeof(float));
             break;
         case ShaderJitConstant::Int: {
             const int* v = n >= 16 ? zero : (p.intDefined[n] ? p.intValue[n] : (k.i ? k.i[n] : zero));
