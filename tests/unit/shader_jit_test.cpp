@@ -408,6 +408,35 @@ TEST(ShaderJitTest, VertexShaderArithmetic) {
                           nullptr);
 }
 
+TEST(ShaderJitTest, VertexAddressRegisterAndRelativeConstants) {
+    // mova rounds to the nearest (halves up) and clamps; c[a0.x + n] reads
+    // def'd constants, the device's (32 here), and 0 outside the file.
+    ExpectSameVertexPaths(Assemble("vs_2_0\ndcl_position v0\ndcl_normal v1\n"
+                                   "def c40, 10, -3.5, 0.5, 1e9\n"
+                                   "def c3, 7, 8, 9, 10\n"
+                                   "mov oPos, v0\n"
+                                   "mul r0, v1, c40.x\n"
+                                   "mova a0, r0\n"
+                                   "mov oT0, c[a0.x + 3]\n"
+                                   "add oT1, -c[a0.y + 30].yzwx, v0\n"
+                                   "mova a0.xz, v0.wwzz\n"
+                                   "mul oT2, c[a0.x + 2], c[a0.w + 1]\n"
+                                   "mad r1, v1, c40.w, c40.z\n"
+                                   "mova a0.y, r1.x\n"
+                                   "mov oT3, c[a0.y + 0]\n"
+                                   "mov oT4, c[a0.z + 2]_abs\n"),
+                          nullptr);
+    // vs_1_1: mov a0.x.
+    ExpectSameVertexPaths(Assemble("vs_1_1\ndcl_position v0\ndcl_normal v1\n"
+                                   "def c40, 4, 0, 0, 0\n"
+                                   "m4x4 oPos, v0, c0\n"
+                                   "mul r0, v1, c40.x\n"
+                                   "mov a0.x, r0.y\n"
+                                   "mov oT0, c[a0.x + 8]\n"
+                                   "dp4 oT1, v1, c[a0.x + 20]\n"),
+                          nullptr);
+}
+
 TEST(ShaderJitTest, VertexTextureReads) {
     JitTextures textures;
     ExpectSameVertexPaths(Assemble("vs_3_0\ndcl_position v0\ndcl_texcoord0 v1\ndcl_2d s0\ndcl_2d s1\n"
@@ -436,13 +465,7 @@ TEST(ShaderJitTest, ProgramsWithFlowControlRunInTheInterpreter) {
     RunShaderInterpreted(*program, ConstantsOf(in), nullptr, &interpreted);
     RunShader(*program, ConstantsOf(in), nullptr, &chosen);
     EXPECT_EQ(0, std::memcmp(&interpreted.color[0], &chosen.color[0], sizeof chosen.color[0]));
-    // ps_1_x, and a vertex shader with a0, too.
-    auto mova = Assemble("vs_2_0\ndcl_position v0\nmova a0.x, v0.x\nmov oPos, c[a0.x + 2]\n");
-    ASSERT_TRUE(mova);
-    std::vector<LaneVec4> outputs(InterfaceOf(*mova).outputs.size() + 1);
-    ShaderBatch vertices = in.batch;
-    vertices.outputs = outputs.data();
-    EXPECT_FALSE(RunShaderJitted(*mova, ConstantsOf(in), nullptr, &vertices));
+    // ps_1_x too.
     auto ps11 = Assemble("ps_1_1\ntex t0\nmov r0, t0\n");
     ASSERT_TRUE(ps11);
     ShaderBatch batch = in.batch;

@@ -33,14 +33,14 @@ bool Refuse(std::string* why, const char* what) {
 }
 
 // The instructions of vs_1_1-3_0 and ps_2_0-3_0 but flow control,
-// predication (setp), mova and texldd; the texture ops of pixel shaders
-// and texldl.
+// predication (setp) and texldd; the texture ops of pixel shaders and
+// texldl.
 bool SupportedOpcode(unsigned opcode, bool pixel) {
     switch (opcode) {
     case D3DSIO_TEX: case D3DSIO_TEXKILL: case D3DSIO_DSX: case D3DSIO_DSY:
         return pixel;
     case D3DSIO_SLT: case D3DSIO_SGE: case D3DSIO_SGN: case D3DSIO_LIT: case D3DSIO_DST: case D3DSIO_EXPP:
-    case D3DSIO_LOGP:
+    case D3DSIO_LOGP: case D3DSIO_MOVA:
         return !pixel;
     case D3DSIO_NOP: case D3DSIO_DCL: case D3DSIO_DEF: case D3DSIO_DEFI: case D3DSIO_DEFB:
     case D3DSIO_MOV: case D3DSIO_ADD: case D3DSIO_SUB: case D3DSIO_MUL: case D3DSIO_MAD: case D3DSIO_LRP:
@@ -62,8 +62,11 @@ bool SupportedSource(const IrSource& s) {
     case IrSourceKind::Constant: case IrSourceKind::IntConstant: case IrSourceKind::BoolConstant:
     case IrSourceKind::Zero:
         break;
+    case IrSourceKind::ConstantRelative:
+        if (s.relative != IrRelative::Address) return false;  // aL: loops only
+        break;
     default:
-        return false;  // predicate reads, relative constants
+        return false;  // predicate reads
     }
     switch (s.modifier) {
     case D3DSPSM_NONE: case D3DSPSM_NEG: case D3DSPSM_ABS: case D3DSPSM_ABSNEG: return true;
@@ -81,7 +84,7 @@ bool ShaderJitSupports(const ShaderProgramData& p, std::string* why) {
             return Refuse(why, "an instruction the JIT does not compile (flow control?)");
         if (op.predicated) return Refuse(why, "predication");
         if (op.coissue) return Refuse(why, "co-issue");
-        if (op.dst.kind != IrDestKind::None && op.dst.kind != IrDestKind::Lane) return Refuse(why, "a0 / p0 written");
+        if (op.dst.kind == IrDestKind::Predicate) return Refuse(why, "p0 written");
         if (op.dst.relativeLoop) return Refuse(why, "relative destination");
         if (op.dst.shift) return Refuse(why, "result shift");
         for (unsigned i = 0; i < op.sourceCount && i < 5; ++i) {
@@ -144,6 +147,8 @@ bool RunShaderJit(const ShaderJitRoutine& routine, const ShaderProgramData& p, c
     args.exec = batch->laneMask & ((1u << kShaderLanes) - 1);
     args.killed = 0;
     args.samplerCount = pixel ? 16 : 4;
+    args.program = &p;
+    args.constantFile = &k;
     routine.entry(&args);
     batch->killed = args.killed;
     return true;

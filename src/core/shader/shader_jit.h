@@ -1,9 +1,9 @@
 // The shader JIT (issue 9 point 3): straight-line shader programs (ps_2_0+,
-// vs_1_1+) compiled by LLVM (ORC LLJIT) into one native routine per program
+// vs_1_1+, a0 and c[a0.x + n] included) compiled by LLVM (ORC LLJIT) into one native routine per program
 // that does what RunShaderProgram / Interpreter::Run do over one batch, bit
 // for bit. The interpreter stays the reference and the fallback: programs
 // the JIT does not take (flow control, predication, relative addressing,
-// a0, ps_1_x, texldd) and builds without LLVM run there.
+// aL, ps_1_x, texldd) and builds without LLVM run there.
 //
 // The pieces: shader_jit_compiler.cpp (the IR to LLVM IR translation),
 // shader_jit_runtime.cpp (the LLJIT instance, compiling and freeing
@@ -34,6 +34,9 @@ struct ShaderJitArgs {
     uint32_t exec;    // the lanes that run (ShaderBatch::laneMask)
     uint32_t killed;  // out: the lanes texkill discarded (of exec)
     uint32_t samplerCount;  // 16 for pixel shaders, 4 for vertex shaders (D3DVERTEXTEXTURESAMPLER0-3)
+    // For the relative constant reads (c[a0.x + n]) of the relative thunk.
+    const ShaderProgramData* program;
+    const ShaderConstants* constantFile;
 };
 
 using ShaderJitEntry = void (*)(ShaderJitArgs*);

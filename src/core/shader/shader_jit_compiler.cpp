@@ -139,6 +139,8 @@ private:
     llvm::Value* table_ = nullptr;
     llvm::AllocaInst *coords_ = nullptr, *extra_ = nullptr, *result_ = nullptr;
     std::vector<Vec4> regs_;
+    Vec4 a0_;  // <16 x i32> per component, 0 until written
+    llvm::AllocaInst* offsets_ = nullptr;  // [16 x i32] for the relative thunk
 };
 
 // The lane file as RunShaderProgram fills it before the interpreter runs:
@@ -182,11 +184,22 @@ llvm::Value* Translator::ConstantComponent(const IrSource& s, unsigned c) {
 
 // Interpreter::LoadInto + ApplyModifier for the sources the JIT takes.
 Vec4 Translator::Load(const IrSource& s) {
-    Vec4 out;
+    Vec4 out, relative;
     for (unsigned c = 0; c < 4; ++c) {
         const unsigned from = s.swizzle[c] & 3;
         switch (s.kind) {
         case IrSourceKind::Lane: out[c] = Read(s.index, from); break;
+        case IrSourceKind::ConstantRelative:
+            if (c == 0) {
+                // The four components of c[index + a0.comp] per lane, into result_.
+                b_.CreateAlignedStore(a0_[s.relativeComponent & 3], offsets_, llvm::MaybeAlign(4));
+                b_.CreateCall(Callee("soft9_jit_constant_relative",
+                                     llvm::FunctionType::get(b_.getVoidTy(), {ptr_, i32_, ptr_, ptr_}, false)),
+                              {args_, b_.getInt32(s.index), offsets_, result_});
+                for (unsigned k = 0; k < 4; ++k) relative[k] = LoadLanes(result_, k * kShaderLanes * sizeof(float));
+            }
+            out[c] = relative[from];
+            break;
         case IrSourceKind::Constant: case IrSourceKind::IntConstant: case IrSourceKind::BoolConstant:
             out[c] = ConstantComponent(s, from);
             break;
@@ -202,11 +215,27 @@ Vec4 Translator::Load(const IrSource& s) {
     return out;
 }
 
-// Interpreter::Write for lane destinations without predication, shift or
-// relative index: _sat, then the written components.
+// Interpreter::Write for lane and a0 destinations without predication,
+// shift or relative index: _sat, then the written components (a0: rounded
+// to the nearest, halves up, clamped to +-2^20, as sm::RoundToNearest).
 void Translator::Write(const IrOp& op, const Vec4& r, unsigned mask) {
     const IrDest& d = op.dst;
     mask &= d.mask;
+    if (d.kind == IrDestKind::Address) {
+        const float limit = 1048576.0f;
+        for (unsigned c = 0; c < 4; ++c) {
+            if (!(mask & (1u << c))) continue;
+            llvm::Value* x = d.saturate ? Saturate(r[c]) : r[c];
+            llvm::Value* rounded = b_.CreateUnaryIntrinsic(llvm::Intrinsic::floor, b_.CreateFAdd(x, Splat(0.5f)));
+            // !(r > -limit) (NaN too) -> -limit; r > limit -> limit: always
+            // in range before the conversion.
+            llvm::Value* clamped = Select(b_.CreateFCmpOGT(rounded, Splat(-limit)),
+                                          Select(b_.CreateFCmpOGT(rounded, Splat(limit)), Splat(limit), rounded),
+                                          Splat(-limit));
+            a0_[c] = b_.CreateFPToSI(clamped, llvm::FixedVectorType::get(i32_, kShaderLanes));
+        }
+        return;
+    }
     if (d.kind != IrDestKind::Lane || !mask || d.index >= p_.laneRegisters) return;
     for (unsigned c = 0; c < 4; ++c) {
         if (!(mask & (1u << c))) continue;
@@ -232,7 +261,7 @@ bool Translator::Arithmetic(const IrOp& op, const Vec4* s, Vec4& r, unsigned* ma
     const auto replicate = [&](llvm::Value* v) { r = {v, v, v, v}; };
     const auto one = Splat(1.0f);
     switch (op.opcode) {
-    case D3DSIO_MOV: r = s[0]; return true;
+    case D3DSIO_MOV: case D3DSIO_MOVA: r = s[0]; return true;
     case D3DSIO_ADD: perComponent([&](unsigned c) { return b_.CreateFAdd(s[0][c], s[1][c]); }); return true;
     case D3DSIO_SUB: perComponent([&](unsigned c) { return b_.CreateFSub(s[0][c], s[1][c]); }); return true;
     case D3DSIO_MUL: perComponent([&](unsigned c) { return b_.CreateFMul(s[0][c], s[1][c]); }); return true;
@@ -451,6 +480,12 @@ bool Translator::Run(const std::string& name, std::string* error) {
     coords_ = Buffer(4 * kShaderLanes);
     result_ = Buffer(4 * kShaderLanes);
     extra_ = Buffer(kShaderLanes);
+    offsets_ = b_.CreateAlloca(llvm::ArrayType::get(i32_, kShaderLanes));
+    offsets_->setAlignment(llvm::Align(64));
+    {
+        llvm::Value* zero = llvm::Constant::getNullValue(llvm::FixedVectorType::get(i32_, kShaderLanes));
+        a0_ = {zero, zero, zero, zero};
+    }
     inputs_ = ArgPointer(offsetof(ShaderJitArgs, inputs));
     position_ = ArgPointer(offsetof(ShaderJitArgs, position));
     face_ = ArgPointer(offsetof(ShaderJitArgs, face));

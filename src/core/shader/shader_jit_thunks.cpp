@@ -35,6 +35,28 @@ void soft9_jit_sample(const soft9::ShaderJitArgs* args, uint32_t stage, uint32_t
     }
 }
 
+void soft9_jit_constant_relative(const soft9::ShaderJitArgs* args, uint32_t index, const int32_t* offsets,
+                                 float* out) {
+    using namespace soft9;
+    const ShaderProgramData& p = *args->program;
+    const ShaderConstants& k = *args->constantFile;
+    for (unsigned l = 0; l < kShaderLanes; ++l) {
+        const long n = long(index) + offsets[l];
+        float v[4] = {0, 0, 0, 0};
+        // Interpreter::ConstantValue: def'd, else the device's file, else 0;
+        // ps_1_x clamps (never here: the JIT does not take ps_1_x).
+        if (n >= 0 && n < long(kMaxFloatConstants)) {
+            if (size_t(n) < p.floatDefSlot.size() && p.floatDefSlot[size_t(n)] >= 0) {
+                const auto& d = p.defFloatValue[size_t(p.floatDefSlot[size_t(n)])];
+                for (unsigned c = 0; c < 4; ++c) v[c] = d[c];
+            } else if (k.f && unsigned(n) < k.fCount) {
+                for (unsigned c = 0; c < 4; ++c) v[c] = k.f[n][c];
+            }
+        }
+        for (unsigned c = 0; c < 4; ++c) out[c * kShaderLanes + l] = v[c];
+    }
+}
+
 void soft9_jit_log2(float* v) {
     for (unsigned l = 0; l < soft9::kShaderLanes; ++l) v[l] = soft9::shader_math::Log2(v[l]);
 }
@@ -66,6 +88,7 @@ namespace shader_jit {
 const Thunk* Thunks(unsigned* count) {
     static const Thunk thunks[] = {
         {"soft9_jit_sample", reinterpret_cast<void*>(&soft9_jit_sample)},
+        {"soft9_jit_constant_relative", reinterpret_cast<void*>(&soft9_jit_constant_relative)},
         {"soft9_jit_log2", reinterpret_cast<void*>(&soft9_jit_log2)},
         {"soft9_jit_exp2", reinterpret_cast<void*>(&soft9_jit_exp2)},
         {"soft9_jit_pow", reinterpret_cast<void*>(&soft9_jit_pow)},

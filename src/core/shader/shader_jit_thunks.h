@@ -15,6 +15,10 @@ extern "C" {
 // args->exec are not sampled and read (0, 0, 0, 1), as in the interpreter.
 void soft9_jit_sample(const soft9::ShaderJitArgs* args, uint32_t stage, uint32_t mode, const float* coords,
                       const float* extra, float* out);
+// c[index + offsets[lane]] (a0 relative) per lane as Interpreter::LoadInto
+// reads it: out [4][16], unswizzled; outside the constant file (0, 0, 0, 0).
+void soft9_jit_constant_relative(const soft9::ShaderJitArgs* args, uint32_t index, const int32_t* offsets,
+                                 float* out);
 void soft9_jit_log2(float* v);                  // in place: shader_math::Log2
 void soft9_jit_exp2(float* v);                  // in place: shader_math::Exp2
 void soft9_jit_pow(float* x, const float* y);   // x = shader_math::Pow(x, y)
