@@ -15,22 +15,19 @@ void Interpreter::Sample(unsigned stage, const LaneVec4& coords, LodInput mode, 
                          LaneVec4& out) const {
     const SamplerSetup* setup = samplers_ && stage < SamplerCount() ? samplers_[stage] : nullptr;
     for (unsigned q = 0; q < kShaderLanes; q += 4) {
-        Float4 texel[4] = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
+        // The sampler writes the quad's channels straight into out's lanes.
+        float* texel = &out.c[0][q];
         if (setup && ((exec_ >> q) & 0xF)) {
             const float* u = coords.c[0] + q;
             const float* v = coords.c[1] + q;
             const float* w = coords.c[2] + q;
             switch (mode) {
-            case LodInput::Implicit: SampleQuad(*setup, u, v, w, texel); break;
-            case LodInput::Bias: SampleQuadBias(*setup, u, v, w, extra + q, texel); break;
-            case LodInput::Explicit: SampleQuadLod(*setup, u, v, w, extra + q, texel); break;
+            case LodInput::Implicit: SampleQuadChannels(*setup, u, v, w, texel, kShaderLanes); break;
+            case LodInput::Bias: SampleQuadBiasChannels(*setup, u, v, w, extra + q, texel, kShaderLanes); break;
+            case LodInput::Explicit: SampleQuadLodChannels(*setup, u, v, w, extra + q, texel, kShaderLanes); break;
             }
-        }
-        for (unsigned i = 0; i < 4; ++i) {
-            out.c[0][q + i] = texel[i].r;
-            out.c[1][q + i] = texel[i].g;
-            out.c[2][q + i] = texel[i].b;
-            out.c[3][q + i] = texel[i].a;
+        } else {
+            FillChannelsNoTexture(texel, kShaderLanes);
         }
     }
 }

@@ -7,10 +7,12 @@
 
 #include "core/texture/cube_face.h"
 #include "core/texture/sample_simd.h"
+#include "core/texture/sample_soa.h"
 #include "core/texture/texel_fetch.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 namespace soft9 {
@@ -442,73 +444,133 @@ void UniformTrilinear2D(const SamplerSetup& s, unsigned level0, unsigned level1,
     for (int l = 0; l < 4; ++l) _mm_storeu_ps(&out[l].r, Texels::Finish(a[l]));
 }
 
-// SampleQuadImpl below for the common case of 2-D textures sampled with
-// the quad's own LOD (texld, fixed function), LINEAR MIN and MAG filters,
-// no BORDER and no anisotropy: every lane then has the quad's lambda, so the
-// level plan is one lane's (PlanLevels' arithmetic, once) and each level
-// pass reads one level. The same operations as the general path, so the
-// same bits. False: not this case (the general path runs).
+// The common case of 2-D textures: LINEAR MIN and MAG filters, no BORDER
+// and no anisotropy, and one lambda for the whole quad (always for the
+// quad's own LOD, texld and the fixed function; for texldb / texldl when
+// the four lanes' bias / LOD have the same bits). The level plan is then
+// one lane's (PlanLevels' arithmetic, once) and each level pass reads one
+// level. The same operations as the general path, so the same bits.
+struct UniformPlan {
+    unsigned level0, level1;
+    float frac;  // weight of level1
+};
+
+inline bool SameFourBits(const float* x) {
+    uint32_t b[4];
+    std::memcpy(b, x, sizeof b);
+    return b[0] == b[1] && b[0] == b[2] && b[0] == b[3];
+}
+
 template <class Fetcher>
-bool SampleQuadUniform2D(const SamplerSetup& s, const float* u, const float* v, const float* w, Float4* out) {
-    constexpr bool kBytes =
-        std::is_same_v<Fetcher, texel_fetch::A8R8G8B8> || std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
-    constexpr bool kFloats = std::is_same_v<Fetcher, texel_fetch::Float4Texels>;
-    if constexpr (!kBytes && !kFloats) {
+constexpr bool kByteFetch =
+    std::is_same_v<Fetcher, texel_fetch::A8R8G8B8> || std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+template <class Fetcher>
+constexpr bool kFloatFetch = std::is_same_v<Fetcher, texel_fetch::Float4Texels>;
+
+// False: not the uniform case (the general path runs).
+template <class Fetcher>
+bool PlanUniform2D(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
+                   const float* lod, UniformPlan* plan) {
+    if constexpr (!kByteFetch<Fetcher> && !kFloatFetch<Fetcher>) {
         return false;
     } else {
         if (s.anyBorder || s.anisotropy > 1 || s.magFilter != FilterKind::Linear ||
-            s.minFilter != FilterKind::Linear || (kFloats && s.srgb)) {
+            s.minFilter != FilterKind::Linear || (kFloatFetch<Fetcher> && s.srgb)) {
             return false;
         }
         float lambda = 1.0f;  // !needsLod: one level, lambda cannot matter
         if (s.needsLod) {
-            const Footprint f = QuadFootprint<TextureType::Texture2D>(s, u, v, w, 0);
-            const float major2 = std::max(f.lengthX2, f.lengthY2);
-            const float quadLambda = 0.5f * std::log2(major2);
-            lambda = quadLambda + s.lodBias + 0.0f;
+            if (lodInput != LodInput::Implicit && !SameFourBits(lod)) return false;
+            if (lodInput == LodInput::Explicit) {
+                lambda = lod[0] + s.lodBias;
+            } else {
+                const Footprint f = QuadFootprint<TextureType::Texture2D>(s, u, v, w, 0);
+                const float major2 = std::max(f.lengthX2, f.lengthY2);
+                const float quadLambda = 0.5f * std::log2(major2);
+                lambda = quadLambda + s.lodBias + (lodInput == LodInput::Bias ? lod[0] : 0.0f);
+            }
         }
         // PlanLevels for one lane.
-        unsigned level0 = s.firstLevel, level1 = s.firstLevel;
-        float frac = 0.0f;
+        plan->level0 = plan->level1 = s.firstLevel;
+        plan->frac = 0.0f;
         if (lambda > 0.0f && s.mip != MipMode::None) {
             float lc = lambda;
             const float first = float(s.firstLevel), last = float(s.lastLevel);
             lc = lc >= first ? lc : first;
             lc = lc <= last ? lc : last;
             if (s.mip == MipMode::Point) {
-                level0 = level1 = unsigned(std::min(int(lc + 0.5f), int(s.lastLevel)));
+                plan->level0 = plan->level1 = unsigned(std::min(int(lc + 0.5f), int(s.lastLevel)));
             } else {
                 const int l0 = int(lc);
                 const int l1 = std::min(l0 + 1, int(s.lastLevel));
-                level0 = unsigned(l0);
-                level1 = unsigned(l1);
-                frac = l1 == l0 ? 0.0f : lc - float(l0);
-            }
-        }
-        if constexpr (kFloats) {
-            UniformTrilinear2D(s, level0, level1, frac, u, v, FloatTexels{}, out);
-        } else {
-            constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
-            if (s.srgb) {
-                UniformTrilinear2D(s, level0, level1, frac, u, v, TableByteTexels{s.colorTable, s.alphaTable, opaque},
-                                   out);
-            } else {
-                UniformTrilinear2D(s, level0, level1, frac, u, v, UnormByteTexels{opaque ? 0xff000000u : 0u}, out);
+                plan->level0 = unsigned(l0);
+                plan->level1 = unsigned(l1);
+                plan->frac = l1 == l0 ? 0.0f : lc - float(l0);
             }
         }
         return true;
     }
 }
+
+// The plan's levels of an A8R8G8B8 / X8R8G8B8 texture without sRGB,
+// blended, as channel registers (r, g, b, a) of the four lanes
+// (sample_soa.h).
+template <bool kOpaque>
+void UniformBytesChannels(const SamplerSetup& s, const UniformPlan& plan, const float* u, const float* v,
+                          __m128 out[4]) {
+    const sample_soa::AxisCoord cu = sample_soa::ReduceAxis(s.address[0], u);
+    const sample_soa::AxisCoord cv = sample_soa::ReduceAxis(s.address[1], v);
+    sample_soa::BilinearLevel<kOpaque>(s.texture->levels[0][plan.level0], cu, cv, out);
+    if (plan.frac > 0.0f) {
+        __m128 second[4];
+        sample_soa::BilinearLevel<kOpaque>(s.texture->levels[0][plan.level1], cu, cv, second);
+        const __m128 f = _mm_set1_ps(plan.frac);
+        for (int c = 0; c < (kOpaque ? 3 : 4); ++c) out[c] = sample_simd::Lerp(out[c], second[c], f);
+    }
+}
+
+// The uniform case as (r, g, b, a) per lane (Float4 out[4]) or as
+// channels (channels != nullptr: channel c of lane l at channels[c *
+// stride + l]).
+template <class Fetcher>
+void SampleUniform2D(const SamplerSetup& s, const UniformPlan& plan, const float* u, const float* v, Float4* out,
+                     float* channels, unsigned stride) {
+    if constexpr (kByteFetch<Fetcher>) {
+        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+        if (!s.srgb) {
+            __m128 c[4];
+            UniformBytesChannels<opaque>(s, plan, u, v, c);
+            if (channels) {
+                for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(channels + k * stride, c[k]);
+            } else {
+                sample_soa::Transpose(c);
+                for (unsigned l = 0; l < 4; ++l) _mm_storeu_ps(&out[l].r, c[l]);
+            }
+            return;
+        }
+    }
+    Float4 texels[4];
+    Float4* aos = channels ? texels : out;
+    if constexpr (kFloatFetch<Fetcher>) {
+        UniformTrilinear2D(s, plan.level0, plan.level1, plan.frac, u, v, FloatTexels{}, aos);
+    } else if constexpr (kByteFetch<Fetcher>) {
+        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+        UniformTrilinear2D(s, plan.level0, plan.level1, plan.frac, u, v,
+                           TableByteTexels{s.colorTable, s.alphaTable, opaque}, aos);
+    }
+    if (channels) {
+        __m128 m[4];
+        for (unsigned l = 0; l < 4; ++l) m[l] = _mm_loadu_ps(&texels[l].r);
+        sample_soa::Transpose(m);
+        for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(channels + k * stride, m[k]);
+    }
+}
 #endif
 
+// Every case: per-lane LOD, level plan and level passes.
 template <class Fetcher, TextureType Type>
-void SampleQuadImpl(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
-                    const float* lod, Float4* out) {
-#if SOFT9_SAMPLE_SIMD
-    if constexpr (Type == TextureType::Texture2D) {
-        if (lodInput == LodInput::Implicit && SampleQuadUniform2D<Fetcher>(s, u, v, w, out)) return;
-    }
-#endif
+void SampleQuadGeneral(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
+                       const float* lod, Float4* out) {
     PassCoords centre;
     PrepareCoords<Type>(u, v, w, &centre);
 
@@ -568,12 +630,65 @@ void SampleQuadImpl(const SamplerSetup& s, const float* u, const float* v, const
     }
 }
 
+// The routines: (r, g, b, a) per lane, or channel by channel.
+template <class Fetcher, TextureType Type>
+void SampleQuadImpl(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
+                    const float* lod, Float4* out) {
+#if SOFT9_SAMPLE_SIMD
+    if constexpr (Type == TextureType::Texture2D) {
+        UniformPlan plan;
+        if (PlanUniform2D<Fetcher>(s, u, v, w, lodInput, lod, &plan)) {
+            SampleUniform2D<Fetcher>(s, plan, u, v, out, nullptr, 0);
+            return;
+        }
+    }
+#endif
+    SampleQuadGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, out);
+}
+
+template <class Fetcher, TextureType Type>
+void SampleQuadChannelsImpl(const SamplerSetup& s, const float* u, const float* v, const float* w,
+                            LodInput lodInput, const float* lod, float* out, unsigned stride) {
+    Float4 texels[4];
+#if SOFT9_SAMPLE_SIMD
+    if constexpr (Type == TextureType::Texture2D) {
+        UniformPlan plan;
+        if (PlanUniform2D<Fetcher>(s, u, v, w, lodInput, lod, &plan)) {
+            SampleUniform2D<Fetcher>(s, plan, u, v, texels, out, stride);
+            return;
+        }
+    }
+    SampleQuadGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, texels);
+    __m128 m[4];
+    for (unsigned l = 0; l < 4; ++l) m[l] = _mm_loadu_ps(&texels[l].r);
+    sample_soa::Transpose(m);
+    for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(out + k * stride, m[k]);
+#else
+    SampleQuadGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, texels);
+    for (unsigned l = 0; l < 4; ++l) {
+        out[l] = texels[l].r;
+        out[stride + l] = texels[l].g;
+        out[2 * stride + l] = texels[l].b;
+        out[3 * stride + l] = texels[l].a;
+    }
+#endif
+}
+
 template <class Fetcher>
 SampleQuadRoutine PickForType(TextureType type) {
     switch (type) {
         case TextureType::Cube: return &SampleQuadImpl<Fetcher, TextureType::Cube>;
         case TextureType::Volume: return &SampleQuadImpl<Fetcher, TextureType::Volume>;
         default: return &SampleQuadImpl<Fetcher, TextureType::Texture2D>;
+    }
+}
+
+template <class Fetcher>
+SampleQuadChannelsRoutine PickChannelsForType(TextureType type) {
+    switch (type) {
+        case TextureType::Cube: return &SampleQuadChannelsImpl<Fetcher, TextureType::Cube>;
+        case TextureType::Volume: return &SampleQuadChannelsImpl<Fetcher, TextureType::Volume>;
+        default: return &SampleQuadChannelsImpl<Fetcher, TextureType::Texture2D>;
     }
 }
 
@@ -585,6 +700,15 @@ SampleQuadRoutine PickSampleQuadRoutine(TextureType type, TexelFetchKind fetch) 
         case TexelFetchKind::X8R8G8B8: return PickForType<texel_fetch::X8R8G8B8>(type);
         case TexelFetchKind::Float4: return PickForType<texel_fetch::Float4Texels>(type);
         default: return PickForType<texel_fetch::Decoded>(type);
+    }
+}
+
+SampleQuadChannelsRoutine PickSampleQuadChannelsRoutine(TextureType type, TexelFetchKind fetch) {
+    switch (fetch) {
+        case TexelFetchKind::A8R8G8B8: return PickChannelsForType<texel_fetch::A8R8G8B8>(type);
+        case TexelFetchKind::X8R8G8B8: return PickChannelsForType<texel_fetch::X8R8G8B8>(type);
+        case TexelFetchKind::Float4: return PickChannelsForType<texel_fetch::Float4Texels>(type);
+        default: return PickChannelsForType<texel_fetch::Decoded>(type);
     }
 }
 

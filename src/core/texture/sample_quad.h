@@ -60,7 +60,45 @@ inline void SampleQuadLod(const SamplerSetup& s, const float u[4], const float v
     }
 }
 
-// The routine BuildSamplerSetup stores for a texture type and fetch kind.
+// The same three with the result split by channel, the layout of the
+// shader engine's lane registers and of StageColors: channel c (0 r, 1 g,
+// 2 b, 3 a) of lane l at out[c * channelStride + l]. The same bits as the
+// Float4 forms; the common 2-D cases compute in this layout, so these save
+// the transposes.
+inline void FillChannelsNoTexture(float* out, unsigned channelStride) {
+    for (unsigned c = 0; c < 4; ++c)
+        for (unsigned l = 0; l < 4; ++l) out[c * channelStride + l] = c == 3 ? 1.0f : 0.0f;
+}
+
+inline void SampleQuadChannels(const SamplerSetup& s, const float u[4], const float v[4], const float w[4],
+                               float* out, unsigned channelStride) {
+    if (s.valid) {
+        s.channelsRoutine(s, u, v, w, LodInput::Implicit, nullptr, out, channelStride);
+    } else {
+        FillChannelsNoTexture(out, channelStride);
+    }
+}
+
+inline void SampleQuadBiasChannels(const SamplerSetup& s, const float u[4], const float v[4], const float w[4],
+                                   const float bias[4], float* out, unsigned channelStride) {
+    if (s.valid) {
+        s.channelsRoutine(s, u, v, w, LodInput::Bias, bias, out, channelStride);
+    } else {
+        FillChannelsNoTexture(out, channelStride);
+    }
+}
+
+inline void SampleQuadLodChannels(const SamplerSetup& s, const float u[4], const float v[4], const float w[4],
+                                  const float lod[4], float* out, unsigned channelStride) {
+    if (s.valid) {
+        s.channelsRoutine(s, u, v, w, LodInput::Explicit, lod, out, channelStride);
+    } else {
+        FillChannelsNoTexture(out, channelStride);
+    }
+}
+
+// The routines BuildSamplerSetup stores for a texture type and fetch kind.
 SampleQuadRoutine PickSampleQuadRoutine(TextureType type, TexelFetchKind fetch);
+SampleQuadChannelsRoutine PickSampleQuadChannelsRoutine(TextureType type, TexelFetchKind fetch);
 
 }  // namespace soft9

@@ -111,6 +111,7 @@ bool BuildSamplerSetup(const TextureView& texture, const SamplerStates& states, 
     s.baseSize[1] = float(top.height);
     s.baseSize[2] = float(std::max(top.depth, 1u));
     s.routine = PickSampleQuadRoutine(texture.type, s.fetch);
+    s.channelsRoutine = PickSampleQuadChannelsRoutine(texture.type, s.fetch);
     s.valid = true;
     *setup = s;
     return true;

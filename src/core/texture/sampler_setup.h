@@ -73,14 +73,21 @@ enum class LodInput : uint8_t {
 using SampleQuadRoutine = void (*)(const SamplerSetup& setup, const float* u, const float* v, const float* w,
                                    LodInput lodInput, const float* lod, Float4* out);
 
+// The same with the result split by channel: channel c (r, g, b, a) of
+// lane l at out[c * channelStride + l].
+using SampleQuadChannelsRoutine = void (*)(const SamplerSetup& setup, const float* u, const float* v,
+                                           const float* w, LodInput lodInput, const float* lod, float* out,
+                                           unsigned channelStride);
+
 // How a texel is read from memory: the 32-bit BGRA formats that dominate
 // games have their own loop, and so do the decoded shadows of the other
 // formats (decoded_shadow.h: A8R8G8B8 or Float4 texels); what has no shadow
 // goes through DecodeBlock per tap.
 enum class TexelFetchKind : uint8_t { A8R8G8B8, X8R8G8B8, Float4, Decoded };
 
+// (Members ordered so that padding leaves no gaps: the pixel pipeline
+// holds 24 of these per draw.)
 struct SamplerSetup {
-    bool valid = false;
     const TextureView* texture = nullptr;  // the levels sampled: the bound texture or its decoded shadow
     AddressMode address[3] = {AddressMode::Wrap, AddressMode::Wrap, AddressMode::Wrap};
     bool anyBorder = false;  // an axis the texture type uses is in BORDER mode
@@ -88,6 +95,7 @@ struct SamplerSetup {
     FilterKind magFilter = FilterKind::Point;
     FilterKind minFilter = FilterKind::Point;
     MipMode mip = MipMode::None;
+    bool valid = false;
     float lodBias = 0.0f;
     unsigned firstLevel = 0;  // MAXMIPLEVEL, clamped
     unsigned lastLevel = 0;   // levelCount - 1
@@ -104,6 +112,7 @@ struct SamplerSetup {
     // Level-0 size in texels, the scale of the LOD's derivatives.
     float baseSize[3] = {1, 1, 1};
     SampleQuadRoutine routine = nullptr;  // picked for (type, fetch)
+    SampleQuadChannelsRoutine channelsRoutine = nullptr;  // the same, channel-split
 };
 
 // Builds the setup of `texture` (which must outlive it) under `states`.
