@@ -198,6 +198,22 @@ void CheckQuad(const SamplerSetup& s, const Definition& def, const SamplerStates
     }
 }
 
+// Runs a check with the AVX2 form of the uniform pass (where the CPU has
+// it) and with the SSE2 form.
+void UnderEveryForm(void (*check)()) {
+    const bool avx2 = UseSampleQuadAvx2(true);
+    {
+        SCOPED_TRACE(avx2 ? "AVX2" : "SSE2 (no AVX2 on this CPU)");
+        check();
+    }
+    if (avx2) {
+        UseSampleQuadAvx2(false);
+        SCOPED_TRACE("SSE2");
+        check();
+        UseSampleQuadAvx2(true);
+    }
+}
+
 struct Size {
     unsigned width, height, levels;
 };
@@ -205,7 +221,7 @@ struct Size {
 // Bilinear and trilinear quads of every mode pair, size, format and mip
 // filter through the quad's own LOD, with quads small and large (level 0
 // to the last), as texld and the fixed-function stages sample.
-TEST(TextureSamplingChannels, QuadLodEqualsTheDefinitionBitForBit) {
+void QuadLodEqualsTheDefinitionBitForBitBody() {
     Random random{2027};
     const DWORD modes[] = {D3DTADDRESS_WRAP, D3DTADDRESS_CLAMP, D3DTADDRESS_MIRROR, D3DTADDRESS_MIRRORONCE};
     const Size sizes[] = {{16, 8, 5}, {5, 3, 3}, {1, 4, 3}, {2, 2, 2}, {12, 7, 4}};
@@ -256,11 +272,12 @@ TEST(TextureSamplingChannels, QuadLodEqualsTheDefinitionBitForBit) {
         }
     }
 }
+TEST(TextureSamplingChannels, QuadLodEqualsTheDefinitionBitForBit) { UnderEveryForm(&QuadLodEqualsTheDefinitionBitForBitBody); }
 
 // texldb and texldl: the same bias / LOD in all four lanes takes the
 // quad-uniform path, different ones the per-lane path; both match the
 // definition lane by lane.
-TEST(TextureSamplingChannels, BiasAndLodEqualTheDefinitionBitForBit) {
+void BiasAndLodEqualTheDefinitionBitForBitBody() {
     Random random{31337};
     TestTexture t(D3DFMT_A8R8G8B8, TextureType::Texture2D, 16, 16, 1, 5, 4);
     Definition def{&t, false, {D3DTADDRESS_WRAP, D3DTADDRESS_CLAMP}, {}, {}, 5};
@@ -289,10 +306,11 @@ TEST(TextureSamplingChannels, BiasAndLodEqualTheDefinitionBitForBit) {
         }
     }
 }
+TEST(TextureSamplingChannels, BiasAndLodEqualTheDefinitionBitForBit) { UnderEveryForm(&BiasAndLodEqualTheDefinitionBitForBitBody); }
 
 // A CLAMP axis of 16384 texels (beyond the 16-bit index clamp, which
 // covers up to 16383) and a WRAP axis of 1: both forms of the index step.
-TEST(TextureSamplingChannels, WideClampAndSingleTexelWrap) {
+void WideClampAndSingleTexelWrapBody() {
     Random random{5};
     TestTexture t(D3DFMT_A8R8G8B8, TextureType::Texture2D, 16384, 1, 1, 1, 4);
     for (unsigned x = 0; x < 16384; ++x) t.SetArgb(0, 0, x, 0, 0, random.Next());
@@ -310,12 +328,13 @@ TEST(TextureSamplingChannels, WideClampAndSingleTexelWrap) {
         CheckQuad(s, def, states, Entry::Implicit, u, v, nullptr, "16384 x 1");
     }
 }
+TEST(TextureSamplingChannels, WideClampAndSingleTexelWrap) { UnderEveryForm(&WideClampAndSingleTexelWrapBody); }
 
 // Every other sampler state (POINT, BORDER, anisotropy, sRGB, cube and
 // volume textures, the decoded Float4 texels of R5G6B5): the channel entry
 // gives the Float4 entry's bits (those paths are checked against their
 // definitions in texture_sampling_test and texture_sampling_types_test).
-TEST(TextureSamplingChannels, ChannelEntryMatchesTheFloat4EntryEverywhere) {
+void ChannelEntryMatchesTheFloat4EntryEverywhereBody() {
     Random random{8};
     struct Case {
         D3DFORMAT format;
@@ -375,6 +394,7 @@ TEST(TextureSamplingChannels, ChannelEntryMatchesTheFloat4EntryEverywhere) {
         }
     }
 }
+TEST(TextureSamplingChannels, ChannelEntryMatchesTheFloat4EntryEverywhere) { UnderEveryForm(&ChannelEntryMatchesTheFloat4EntryEverywhereBody); }
 
 // A sampler without a texture reads (0, 0, 0, 1) in the channel form too.
 TEST(TextureSamplingChannels, InvalidSamplerGivesOpaqueBlack) {

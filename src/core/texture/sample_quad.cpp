@@ -7,16 +7,23 @@
 
 #include "core/texture/cube_face.h"
 #include "core/texture/sample_simd.h"
+#include "core/texture/sample_avx2.h"
 #include "core/texture/sample_soa.h"
 #include "core/texture/texel_fetch.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
 
 namespace soft9 {
 namespace {
+
+#if SOFT9_SAMPLE_AVX2
+// Whether the quad-uniform 2-D pass runs its AVX2 form (sample_avx2.h).
+std::atomic<bool> g_sampleAvx2{__builtin_cpu_supports("avx2") != 0};
+#endif
 
 // The texel-space coordinates of one level pass: per lane the face (0 but
 // for cube maps) and up to three normalized coordinates.
@@ -520,11 +527,31 @@ void UniformBytesChannels(const SamplerSetup& s, const UniformPlan& plan, const 
                           __m128 out[4]) {
     const sample_soa::AxisCoord cu = sample_soa::ReduceAxis(s.address[0], u);
     const sample_soa::AxisCoord cv = sample_soa::ReduceAxis(s.address[1], v);
+#if SOFT9_SAMPLE_AVX2
+    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
+    if (g_sampleAvx2.load(std::memory_order_relaxed) && vectorMode(cu.mode) && vectorMode(cv.mode)) {
+        const TextureLevelView& a = s.texture->levels[0][plan.level0];
+        if (!(plan.frac > 0.0f)) {
+            if (cu.mode == cv.mode) {
+                sample_avx2::Bilinear<kOpaque>(a, cu, cv, out);
+                return;
+            }
+        } else {
+            const TextureLevelView& b = s.texture->levels[0][plan.level1];
+            const ptrdiff_t distance = b.data - a.data;
+            if (distance > -(ptrdiff_t(1) << 30) && distance < (ptrdiff_t(1) << 30)) {
+                sample_avx2::Trilinear<kOpaque>(a, b, distance, cu, cv, plan.frac, out);
+                return;
+            }
+        }
+    }
+#endif
     sample_soa::BilinearLevel<kOpaque>(s.texture->levels[0][plan.level0], cu, cv, out);
     if (plan.frac > 0.0f) {
         __m128 second[4];
         sample_soa::BilinearLevel<kOpaque>(s.texture->levels[0][plan.level1], cu, cv, second);
         const __m128 f = _mm_set1_ps(plan.frac);
+#pragma GCC unroll 4
         for (int c = 0; c < (kOpaque ? 3 : 4); ++c) out[c] = sample_simd::Lerp(out[c], second[c], f);
     }
 }
@@ -693,6 +720,16 @@ SampleQuadChannelsRoutine PickChannelsForType(TextureType type) {
 }
 
 }  // namespace
+
+bool UseSampleQuadAvx2(bool enable) {
+#if SOFT9_SAMPLE_AVX2
+    g_sampleAvx2.store(enable && __builtin_cpu_supports("avx2"), std::memory_order_relaxed);
+    return g_sampleAvx2.load(std::memory_order_relaxed);
+#else
+    (void)enable;
+    return false;
+#endif
+}
 
 SampleQuadRoutine PickSampleQuadRoutine(TextureType type, TexelFetchKind fetch) {
     switch (fetch) {

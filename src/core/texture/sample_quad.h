@@ -97,6 +97,11 @@ inline void SampleQuadLodChannels(const SamplerSetup& s, const float u[4], const
     }
 }
 
+// Whether the quad-uniform 2-D pass may use its AVX2 form where the CPU has
+// AVX2 (the default) or keeps to SSE2; both give the same bits (for tests
+// that check so). Returns whether the AVX2 form is now in use.
+bool UseSampleQuadAvx2(bool enable);
+
 // The routines BuildSamplerSetup stores for a texture type and fetch kind.
 SampleQuadRoutine PickSampleQuadRoutine(TextureType type, TexelFetchKind fetch);
 SampleQuadChannelsRoutine PickSampleQuadChannelsRoutine(TextureType type, TexelFetchKind fetch);

@@ -189,6 +189,7 @@ template <bool kOpaque>
     UnormChannels<kOpaque>(taps[2], t01);
     UnormChannels<kOpaque>(taps[3], t11);
     constexpr int kChannels = kOpaque ? 3 : 4;
+#pragma GCC unroll 4
     for (int c = 0; c < kChannels; ++c) {
         out[c] = Lerp(Lerp(t00[c], t10[c], x.frac), Lerp(t01[c], t11[c], x.frac), y.frac);
     }

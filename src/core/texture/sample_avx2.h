@@ -1,0 +1,171 @@
+// Internal to sample_quad.cpp: the AVX2 form of sample_soa.h's quad-uniform
+// bilinear / trilinear pass over A8R8G8B8 / X8R8G8B8 (no sRGB), compiled
+// for AVX2 by function attribute and chosen at run time
+// (__builtin_cpu_supports), so the library still runs on any x86-64. No
+// FMA: every multiply and add rounds on its own, as in the SSE2 and scalar
+// forms, and each lane goes through the same IEEE operations in the same
+// order (sample_soa.h explains the address arithmetic), so the bits are the
+// same whichever form runs.
+//
+// Eight lanes hold two sets of the quad's four lanes:
+//  - trilinear: level 0 in lanes 0-3, level 1 in lanes 4-7, so both
+//    levels' address arithmetic, taps, conversions and lerps run at once,
+//    and the mip blend mixes the two halves;
+//  - bilinear: the x axis in lanes 0-3 and the y axis in lanes 4-7 for
+//    the address arithmetic, then the y0 row in lanes 0-3 and the y1 row
+//    in lanes 4-7 for the taps, and the row blend mixes the halves.
+// Taps are read with VPGATHERDD (32-bit offsets from one base: level 1's
+// offsets include its distance from level 0, so the caller checks that it
+// fits).
+#pragma once
+
+#include "core/texture/address_modes.h"
+#include "core/texture/sample_soa.h"
+#include "core/texture/texture_view.h"
+
+#if SOFT9_SAMPLE_SIMD && defined(__GNUC__) && !defined(__AVX2__)
+#define SOFT9_SAMPLE_AVX2 1
+#include <immintrin.h>
+#define SOFT9_AVX2_FUNCTION __attribute__((target("avx2"), always_inline)) inline
+#else
+#define SOFT9_SAMPLE_AVX2 0
+#endif
+
+#if SOFT9_SAMPLE_AVX2
+
+#include <cstdint>
+
+namespace soft9 {
+namespace sample_avx2 {
+
+SOFT9_AVX2_FUNCTION __m256 Lerp(__m256 x, __m256 y, __m256 f) {
+    return _mm256_add_ps(x, _mm256_mul_ps(f, _mm256_sub_ps(y, x)));
+}
+SOFT9_AVX2_FUNCTION __m128 Lerp(__m128 x, __m128 y, __m128 f) {
+    return _mm_add_ps(x, _mm_mul_ps(f, _mm_sub_ps(y, x)));
+}
+
+SOFT9_AVX2_FUNCTION __m256i Pair(int low, int high) {
+    return _mm256_setr_epi32(low, low, low, low, high, high, high, high);
+}
+
+// The taps of two sets of four lanes on axes of n (lanes 0-3) and m texels
+// (lanes 4-7), both in `mode` (WRAP or CLAMP): sample_soa.h's LinearTaps.
+struct Taps {
+    __m256i i0, i1;
+    __m256 frac;
+};
+
+SOFT9_AVX2_FUNCTION Taps LinearTaps(AddressMode mode, __m256 reduced, int n, int m) {
+    Taps taps;
+    const __m256 size = _mm256_cvtepi32_ps(Pair(n, m));
+    const __m256 t = _mm256_sub_ps(_mm256_mul_ps(reduced, size), _mm256_set1_ps(0.5f));
+    const __m256i truncated = _mm256_cvttps_epi32(t);
+    const __m256 above = _mm256_cmp_ps(_mm256_cvtepi32_ps(truncated), t, _CMP_GT_OQ);
+    const __m256i i = _mm256_add_epi32(truncated, _mm256_castps_si256(above));
+    taps.frac = _mm256_sub_ps(t, _mm256_cvtepi32_ps(i));
+    const __m256i j = _mm256_add_epi32(i, _mm256_set1_epi32(1));
+    const __m256i last = Pair(n - 1, m - 1);
+    if (mode == AddressMode::Clamp) {
+        const __m256i zero = _mm256_setzero_si256();
+        taps.i0 = _mm256_min_epi32(_mm256_max_epi32(i, zero), last);
+        taps.i1 = _mm256_min_epi32(_mm256_max_epi32(j, zero), last);
+    } else if ((n & (n - 1)) == 0 && (m & (m - 1)) == 0) {
+        taps.i0 = _mm256_and_si256(i, last);
+        taps.i1 = _mm256_and_si256(j, last);
+    } else {
+        // i < 0: i += n; i > n - 1: i -= n (i in [-1, n]).
+        const __m256i count = Pair(n, m), zero = _mm256_setzero_si256();
+        taps.i0 = _mm256_add_epi32(i, _mm256_and_si256(_mm256_cmpgt_epi32(zero, i), count));
+        taps.i1 = _mm256_sub_epi32(j, _mm256_and_si256(_mm256_cmpgt_epi32(j, last), count));
+    }
+    return taps;
+}
+
+SOFT9_AVX2_FUNCTION __m256 Both(__m128 low, __m128 high) { return _mm256_set_m128(high, low); }
+
+// One channel of eight A8R8G8B8 DWORDs as byte / 255: byte `shift / 8`.
+template <int kShift>
+SOFT9_AVX2_FUNCTION __m256 UnormChannel(__m256i texels) {
+    __m256i bytes;
+    if constexpr (kShift == 24) {
+        bytes = _mm256_srli_epi32(texels, 24);
+    } else {
+        constexpr char b = char(kShift / 8), z = char(0x80);
+        bytes = _mm256_shuffle_epi8(texels, _mm256_setr_epi8(b, z, z, z, b + 4, z, z, z, b + 8, z, z, z, b + 12, z, z,
+                                                             z, b, z, z, z, b + 4, z, z, z, b + 8, z, z, z, b + 12, z,
+                                                             z, z));
+    }
+    return _mm256_div_ps(_mm256_cvtepi32_ps(bytes), _mm256_set1_ps(255.0f));
+}
+
+// (r, g, b, a) of eight DWORDs; kOpaque leaves alpha out.
+template <bool kOpaque>
+SOFT9_AVX2_FUNCTION void UnormChannels(__m256i texels, __m256 c[4]) {
+    c[0] = UnormChannel<16>(texels);
+    c[1] = UnormChannel<8>(texels);
+    c[2] = UnormChannel<0>(texels);
+    if (!kOpaque) c[3] = UnormChannel<24>(texels);
+}
+
+SOFT9_AVX2_FUNCTION __m256i Gather(const uint8_t* base, __m256i offset) {
+    return _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), offset, 1);
+}
+
+// Both levels of a trilinear quad, blended by frac; `distance` is level
+// b's data minus level a's, |distance| < 2^30 (the caller checks).
+template <bool kOpaque>
+__attribute__((target("avx2"))) void Trilinear(const TextureLevelView& a, const TextureLevelView& b,
+                                               ptrdiff_t distance, const sample_soa::AxisCoord& u,
+                                               const sample_soa::AxisCoord& v, float frac, __m128 out[4]) {
+    const int wa = int(a.width > 1 ? a.width : 1), ha = int(a.height > 1 ? a.height : 1);
+    const int wb = int(b.width > 1 ? b.width : 1), hb = int(b.height > 1 ? b.height : 1);
+    const Taps x = LinearTaps(u.mode, Both(u.reduced, u.reduced), wa, wb);
+    const Taps y = LinearTaps(v.mode, Both(v.reduced, v.reduced), ha, hb);
+    const __m256i pitch = Pair(int(a.rowPitch), int(b.rowPitch));
+    const __m256i start = Pair(0, int(distance));
+    const __m256i row0 = _mm256_add_epi32(_mm256_mullo_epi32(y.i0, pitch), start);
+    const __m256i row1 = _mm256_add_epi32(_mm256_mullo_epi32(y.i1, pitch), start);
+    const __m256i x0 = _mm256_slli_epi32(x.i0, 2), x1 = _mm256_slli_epi32(x.i1, 2);
+    __m256 t00[4], t10[4], t01[4], t11[4];
+    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(row0, x0)), t00);
+    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(row0, x1)), t10);
+    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(row1, x0)), t01);
+    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(row1, x1)), t11);
+    const __m128 f = _mm_set1_ps(frac);
+#pragma GCC unroll 4
+    for (int c = 0; c < (kOpaque ? 3 : 4); ++c) {
+        const __m256 plane = Lerp(Lerp(t00[c], t10[c], x.frac), Lerp(t01[c], t11[c], x.frac), y.frac);
+        out[c] = Lerp(_mm256_castps256_ps128(plane), _mm256_extractf128_ps(plane, 1), f);
+    }
+    if (kOpaque) out[3] = _mm_set1_ps(1.0f);
+}
+
+// One level, bilinear; u and v in the same mode.
+template <bool kOpaque>
+__attribute__((target("avx2"))) void Bilinear(const TextureLevelView& a, const sample_soa::AxisCoord& u,
+                                              const sample_soa::AxisCoord& v, __m128 out[4]) {
+    const int w = int(a.width > 1 ? a.width : 1), h = int(a.height > 1 ? a.height : 1);
+    const Taps xy = LinearTaps(u.mode, Both(u.reduced, v.reduced), w, h);
+    // Rows y0 (lanes 0-3) and y1 (lanes 4-7); x0 and x1 in both halves.
+    const __m256i y = _mm256_permute2x128_si256(xy.i0, xy.i1, 0x31);
+    const __m256i rows = _mm256_mullo_epi32(y, _mm256_set1_epi32(int(a.rowPitch)));
+    const __m256i x0 = _mm256_permute2x128_si256(xy.i0, xy.i0, 0x00);
+    const __m256i x1 = _mm256_permute2x128_si256(xy.i1, xy.i1, 0x00);
+    const __m256 fx = _mm256_permute2f128_ps(xy.frac, xy.frac, 0x00);
+    const __m128 fy = _mm256_extractf128_ps(xy.frac, 1);
+    __m256 left[4], right[4];
+    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(rows, _mm256_slli_epi32(x0, 2))), left);
+    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(rows, _mm256_slli_epi32(x1, 2))), right);
+#pragma GCC unroll 4
+    for (int c = 0; c < (kOpaque ? 3 : 4); ++c) {
+        const __m256 rowsBlended = Lerp(left[c], right[c], fx);
+        out[c] = Lerp(_mm256_castps256_ps128(rowsBlended), _mm256_extractf128_ps(rowsBlended, 1), fy);
+    }
+    if (kOpaque) out[3] = _mm_set1_ps(1.0f);
+}
+
+}  // namespace sample_avx2
+}  // namespace soft9
+
+#endif  // SOFT9_SAMPLE_AVX2
