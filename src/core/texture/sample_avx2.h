@@ -19,6 +19,7 @@
 // fits).
 #pragma once
 
+#include "core/format/texel_codec.h"
 #include "core/texture/address_modes.h"
 #include "core/texture/sample_soa.h"
 #include "core/texture/texture_view.h"
@@ -33,6 +34,7 @@
 
 #if SOFT9_SAMPLE_AVX2
 
+#include <cstddef>
 #include <cstdint>
 
 namespace soft9 {
@@ -115,7 +117,7 @@ SOFT9_AVX2_FUNCTION __m256i Gather(const uint8_t* base, __m256i offset) {
 // Both levels of a trilinear quad, blended by frac; `distance` is level
 // b's data minus level a's, |distance| < 2^30 (the caller checks).
 template <bool kOpaque>
-__attribute__((target("avx2"))) void Trilinear(const TextureLevelView& a, const TextureLevelView& b,
+SOFT9_AVX2_FUNCTION void Trilinear(const TextureLevelView& a, const TextureLevelView& b,
                                                ptrdiff_t distance, const sample_soa::AxisCoord& u,
                                                const sample_soa::AxisCoord& v, float frac, __m128 out[4]) {
     const int wa = int(a.width > 1 ? a.width : 1), ha = int(a.height > 1 ? a.height : 1);
@@ -143,7 +145,7 @@ __attribute__((target("avx2"))) void Trilinear(const TextureLevelView& a, const 
 
 // One level, bilinear; u and v in the same mode.
 template <bool kOpaque>
-__attribute__((target("avx2"))) void Bilinear(const TextureLevelView& a, const sample_soa::AxisCoord& u,
+SOFT9_AVX2_FUNCTION void Bilinear(const TextureLevelView& a, const sample_soa::AxisCoord& u,
                                               const sample_soa::AxisCoord& v, __m128 out[4]) {
     const int w = int(a.width > 1 ? a.width : 1), h = int(a.height > 1 ? a.height : 1);
     const Taps xy = LinearTaps(u.mode, Both(u.reduced, v.reduced), w, h);
@@ -163,6 +165,45 @@ __attribute__((target("avx2"))) void Bilinear(const TextureLevelView& a, const s
         out[c] = Lerp(_mm256_castps256_ps128(rowsBlended), _mm256_extractf128_ps(rowsBlended, 1), fy);
     }
     if (kOpaque) out[3] = _mm_set1_ps(1.0f);
+}
+
+// The quad-uniform pass of an A8R8G8B8 / X8R8G8B8 texture (no sRGB):
+// levels level0 and level1 blended by frac, stored as channels (channel c
+// of lane l at channels[c * stride + l]) or, with channels null, as (r, g,
+// b, a) per lane in aos. False (nothing written): a case this form leaves
+// to the SSE2 one (an address mode other than WRAP and CLAMP, bilinear with
+// different modes on u and v, levels too far apart for 32-bit offsets).
+template <bool kOpaque>
+__attribute__((target("avx2"))) bool UniformBytes(const TextureView& view, const AddressMode address[2],
+                                                  unsigned level0, unsigned level1, float frac, const float* u,
+                                                  const float* v, float* channels, unsigned stride, Float4* aos) {
+    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
+    if (!vectorMode(address[0]) || !vectorMode(address[1])) return false;
+    const TextureLevelView& a = view.levels[0][level0];
+    __m128 out[4];
+    if (!(frac > 0.0f)) {
+        if (address[0] != address[1]) return false;
+        Bilinear<kOpaque>(a, sample_soa::ReduceAxis(address[0], u), sample_soa::ReduceAxis(address[1], v), out);
+    } else {
+        const TextureLevelView& b = view.levels[0][level1];
+        const ptrdiff_t distance = b.data - a.data;
+        if (!(distance > -(ptrdiff_t(1) << 30) && distance < (ptrdiff_t(1) << 30))) return false;
+        Trilinear<kOpaque>(a, b, distance, sample_soa::ReduceAxis(address[0], u),
+                           sample_soa::ReduceAxis(address[1], v), frac, out);
+    }
+    if (channels) {
+        _mm_storeu_ps(channels, out[0]);
+        _mm_storeu_ps(channels + stride, out[1]);
+        _mm_storeu_ps(channels + 2 * stride, out[2]);
+        _mm_storeu_ps(channels + 3 * stride, out[3]);
+    } else {
+        _MM_TRANSPOSE4_PS(out[0], out[1], out[2], out[3]);
+        _mm_storeu_ps(&aos[0].r, out[0]);
+        _mm_storeu_ps(&aos[1].r, out[1]);
+        _mm_storeu_ps(&aos[2].r, out[2]);
+        _mm_storeu_ps(&aos[3].r, out[3]);
+    }
+    return true;
 }
 
 }  // namespace sample_avx2

@@ -21,8 +21,16 @@ namespace soft9 {
 namespace {
 
 #if SOFT9_SAMPLE_AVX2
+// Whether the CPU (and the OS, which must save the YMM registers) offers
+// AVX2; __builtin_cpu_init because this may run before libgcc's own
+// constructor has filled in the CPU model.
+bool CpuHasAvx2() {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+}
+
 // Whether the quad-uniform 2-D pass runs its AVX2 form (sample_avx2.h).
-std::atomic<bool> g_sampleAvx2{__builtin_cpu_supports("avx2") != 0};
+std::atomic<bool> g_sampleAvx2{CpuHasAvx2()};
 #endif
 
 // The texel-space coordinates of one level pass: per lane the face (0 but
@@ -527,25 +535,6 @@ void UniformBytesChannels(const SamplerSetup& s, const UniformPlan& plan, const 
                           __m128 out[4]) {
     const sample_soa::AxisCoord cu = sample_soa::ReduceAxis(s.address[0], u);
     const sample_soa::AxisCoord cv = sample_soa::ReduceAxis(s.address[1], v);
-#if SOFT9_SAMPLE_AVX2
-    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
-    if (g_sampleAvx2.load(std::memory_order_relaxed) && vectorMode(cu.mode) && vectorMode(cv.mode)) {
-        const TextureLevelView& a = s.texture->levels[0][plan.level0];
-        if (!(plan.frac > 0.0f)) {
-            if (cu.mode == cv.mode) {
-                sample_avx2::Bilinear<kOpaque>(a, cu, cv, out);
-                return;
-            }
-        } else {
-            const TextureLevelView& b = s.texture->levels[0][plan.level1];
-            const ptrdiff_t distance = b.data - a.data;
-            if (distance > -(ptrdiff_t(1) << 30) && distance < (ptrdiff_t(1) << 30)) {
-                sample_avx2::Trilinear<kOpaque>(a, b, distance, cu, cv, plan.frac, out);
-                return;
-            }
-        }
-    }
-#endif
     sample_soa::BilinearLevel<kOpaque>(s.texture->levels[0][plan.level0], cu, cv, out);
     if (plan.frac > 0.0f) {
         __m128 second[4];
@@ -560,11 +549,18 @@ void UniformBytesChannels(const SamplerSetup& s, const UniformPlan& plan, const 
 // channels (channels != nullptr: channel c of lane l at channels[c *
 // stride + l]).
 template <class Fetcher>
-void SampleUniform2D(const SamplerSetup& s, const UniformPlan& plan, const float* u, const float* v, Float4* out,
+[[gnu::always_inline]] inline void SampleUniform2D(const SamplerSetup& s, const UniformPlan& plan, const float* u, const float* v, Float4* out,
                      float* channels, unsigned stride) {
     if constexpr (kByteFetch<Fetcher>) {
         constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
         if (!s.srgb) {
+#if SOFT9_SAMPLE_AVX2
+            if (g_sampleAvx2.load(std::memory_order_relaxed) &&
+                sample_avx2::UniformBytes<opaque>(*s.texture, s.address, plan.level0, plan.level1, plan.frac, u, v,
+                                                  channels, stride, out)) {
+                return;
+            }
+#endif
             __m128 c[4];
             UniformBytesChannels<opaque>(s, plan, u, v, c);
             if (channels) {
@@ -723,7 +719,7 @@ SampleQuadChannelsRoutine PickChannelsForType(TextureType type) {
 
 bool UseSampleQuadAvx2(bool enable) {
 #if SOFT9_SAMPLE_AVX2
-    g_sampleAvx2.store(enable && __builtin_cpu_supports("avx2"), std::memory_order_relaxed);
+    g_sampleAvx2.store(enable && CpuHasAvx2(), std::memory_order_relaxed);
     return g_sampleAvx2.load(std::memory_order_relaxed);
 #else
     (void)enable;

@@ -43,7 +43,7 @@ struct AxisCoord {
     const float* raw;
 };
 
-inline AxisCoord ReduceAxis(AddressMode mode, const float* c) {
+[[gnu::always_inline]] inline AxisCoord ReduceAxis(AddressMode mode, const float* c) {
     const __m128 x = _mm_loadu_ps(c);
     __m128 reduced = x;
     if (mode == AddressMode::Wrap) {
