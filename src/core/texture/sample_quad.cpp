@@ -545,22 +545,15 @@ void UniformBytesChannels(const SamplerSetup& s, const UniformPlan& plan, const 
     }
 }
 
-// The uniform case as (r, g, b, a) per lane (Float4 out[4]) or as
-// channels (channels != nullptr: channel c of lane l at channels[c *
-// stride + l]).
+// The uniform case through the SSE2 passes (sample_soa.h for bytes
+// without sRGB, the Float4-per-lane pass otherwise), kept out of line so
+// that the AVX2 case's callers stay small.
 template <class Fetcher>
-[[gnu::always_inline]] inline void SampleUniform2D(const SamplerSetup& s, const UniformPlan& plan, const float* u, const float* v, Float4* out,
-                     float* channels, unsigned stride) {
+[[gnu::noinline]] void SampleUniform2DSse2(const SamplerSetup& s, const UniformPlan& plan, const float* u,
+                                           const float* v, Float4* out, float* channels, unsigned stride) {
     if constexpr (kByteFetch<Fetcher>) {
         constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
         if (!s.srgb) {
-#if SOFT9_SAMPLE_AVX2
-            if (g_sampleAvx2.load(std::memory_order_relaxed) &&
-                sample_avx2::UniformBytes<opaque>(*s.texture, s.address, plan.level0, plan.level1, plan.frac, u, v,
-                                                  channels, stride, out)) {
-                return;
-            }
-#endif
             __m128 c[4];
             UniformBytesChannels<opaque>(s, plan, u, v, c);
             if (channels) {
@@ -588,11 +581,30 @@ template <class Fetcher>
         for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(channels + k * stride, m[k]);
     }
 }
+
+// The uniform case as (r, g, b, a) per lane (Float4 out[4]) or as
+// channels (channels != nullptr: channel c of lane l at channels[c *
+// stride + l]).
+template <class Fetcher>
+[[gnu::always_inline]] inline void SampleUniform2D(const SamplerSetup& s, const UniformPlan& plan, const float* u,
+                                                   const float* v, Float4* out, float* channels, unsigned stride) {
+#if SOFT9_SAMPLE_AVX2
+    if constexpr (kByteFetch<Fetcher>) {
+        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+        if (!s.srgb && g_sampleAvx2.load(std::memory_order_relaxed) &&
+            sample_avx2::UniformBytes<opaque>(*s.texture, s.address, plan.level0, plan.level1, plan.frac, u, v,
+                                              channels, stride, out)) {
+            return;
+        }
+    }
+#endif
+    SampleUniform2DSse2<Fetcher>(s, plan, u, v, out, channels, stride);
+}
 #endif
 
 // Every case: per-lane LOD, level plan and level passes.
 template <class Fetcher, TextureType Type>
-void SampleQuadGeneral(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
+[[gnu::noinline]] void SampleQuadGeneral(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
                        const float* lod, Float4* out) {
     PassCoords centre;
     PrepareCoords<Type>(u, v, w, &centre);
@@ -669,25 +681,19 @@ void SampleQuadImpl(const SamplerSetup& s, const float* u, const float* v, const
     SampleQuadGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, out);
 }
 
+// The general path's result split by channel.
 template <class Fetcher, TextureType Type>
-void SampleQuadChannelsImpl(const SamplerSetup& s, const float* u, const float* v, const float* w,
-                            LodInput lodInput, const float* lod, float* out, unsigned stride) {
+[[gnu::noinline]] void SampleQuadChannelsGeneral(const SamplerSetup& s, const float* u, const float* v,
+                                                 const float* w, LodInput lodInput, const float* lod, float* out,
+                                                 unsigned stride) {
     Float4 texels[4];
-#if SOFT9_SAMPLE_SIMD
-    if constexpr (Type == TextureType::Texture2D) {
-        UniformPlan plan;
-        if (PlanUniform2D<Fetcher>(s, u, v, w, lodInput, lod, &plan)) {
-            SampleUniform2D<Fetcher>(s, plan, u, v, texels, out, stride);
-            return;
-        }
-    }
     SampleQuadGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, texels);
+#if SOFT9_SAMPLE_SIMD
     __m128 m[4];
     for (unsigned l = 0; l < 4; ++l) m[l] = _mm_loadu_ps(&texels[l].r);
     sample_soa::Transpose(m);
     for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(out + k * stride, m[k]);
 #else
-    SampleQuadGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, texels);
     for (unsigned l = 0; l < 4; ++l) {
         out[l] = texels[l].r;
         out[stride + l] = texels[l].g;
@@ -695,6 +701,21 @@ void SampleQuadChannelsImpl(const SamplerSetup& s, const float* u, const float* 
         out[3 * stride + l] = texels[l].a;
     }
 #endif
+}
+
+template <class Fetcher, TextureType Type>
+void SampleQuadChannelsImpl(const SamplerSetup& s, const float* u, const float* v, const float* w,
+                            LodInput lodInput, const float* lod, float* out, unsigned stride) {
+#if SOFT9_SAMPLE_SIMD
+    if constexpr (Type == TextureType::Texture2D) {
+        UniformPlan plan;
+        if (PlanUniform2D<Fetcher>(s, u, v, w, lodInput, lod, &plan)) {
+            SampleUniform2D<Fetcher>(s, plan, u, v, nullptr, out, stride);
+            return;
+        }
+    }
+#endif
+    SampleQuadChannelsGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, out, stride);
 }
 
 template <class Fetcher>
