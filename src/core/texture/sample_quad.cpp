@@ -484,7 +484,7 @@ constexpr bool kFloatFetch = std::is_same_v<Fetcher, texel_fetch::Float4Texels>;
 
 // False: not the uniform case (the general path runs).
 template <class Fetcher>
-bool PlanUniform2D(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
+bool PlanUniform2D(const SamplerSetup& s, const float* u, const float* v, LodInput lodInput,
                    const float* lod, UniformPlan* plan) {
     if constexpr (!kByteFetch<Fetcher> && !kFloatFetch<Fetcher>) {
         return false;
@@ -499,8 +499,11 @@ bool PlanUniform2D(const SamplerSetup& s, const float* u, const float* v, const 
             if (lodInput == LodInput::Explicit) {
                 lambda = lod[0] + s.lodBias;
             } else {
-                const Footprint f = QuadFootprint<TextureType::Texture2D>(s, u, v, w, 0);
-                const float major2 = std::max(f.lengthX2, f.lengthY2);
+                // QuadFootprint's arithmetic for 2-D, inline.
+                const float dux = (u[1] - u[0]) * s.baseSize[0], dvx = (v[1] - v[0]) * s.baseSize[1];
+                const float duy = (u[2] - u[0]) * s.baseSize[0], dvy = (v[2] - v[0]) * s.baseSize[1];
+                const float lengthX2 = 0.0f + dux * dux + dvx * dvx, lengthY2 = 0.0f + duy * duy + dvy * dvy;
+                const float major2 = std::max(lengthX2, lengthY2);
                 const float quadLambda = 0.5f * std::log2(major2);
                 lambda = quadLambda + s.lodBias + (lodInput == LodInput::Bias ? lod[0] : 0.0f);
             }
@@ -672,7 +675,7 @@ void SampleQuadImpl(const SamplerSetup& s, const float* u, const float* v, const
 #if SOFT9_SAMPLE_SIMD
     if constexpr (Type == TextureType::Texture2D) {
         UniformPlan plan;
-        if (PlanUniform2D<Fetcher>(s, u, v, w, lodInput, lod, &plan)) {
+        if (PlanUniform2D<Fetcher>(s, u, v, lodInput, lod, &plan)) {
             SampleUniform2D<Fetcher>(s, plan, u, v, out, nullptr, 0);
             return;
         }
@@ -709,7 +712,7 @@ void SampleQuadChannelsImpl(const SamplerSetup& s, const float* u, const float* 
 #if SOFT9_SAMPLE_SIMD
     if constexpr (Type == TextureType::Texture2D) {
         UniformPlan plan;
-        if (PlanUniform2D<Fetcher>(s, u, v, w, lodInput, lod, &plan)) {
+        if (PlanUniform2D<Fetcher>(s, u, v, lodInput, lod, &plan)) {
             SampleUniform2D<Fetcher>(s, plan, u, v, nullptr, out, stride);
             return;
         }
