@@ -186,7 +186,9 @@ __attribute__((target("avx2"))) bool UniformBytes(const TextureView& view, const
         Bilinear<kOpaque>(a, sample_soa::ReduceAxis(address[0], u), sample_soa::ReduceAxis(address[1], v), out);
     } else {
         const TextureLevelView& b = view.levels[0][level1];
-        const ptrdiff_t distance = b.data - a.data;
+        // (As integers: the levels may be separate allocations.)
+        const ptrdiff_t distance =
+            ptrdiff_t(reinterpret_cast<uintptr_t>(b.data) - reinterpret_cast<uintptr_t>(a.data));
         if (!(distance > -(ptrdiff_t(1) << 30) && distance < (ptrdiff_t(1) << 30))) return false;
         Trilinear<kOpaque>(a, b, distance, sample_soa::ReduceAxis(address[0], u),
                            sample_soa::ReduceAxis(address[1], v), frac, out);
