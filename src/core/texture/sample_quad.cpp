@@ -2,7 +2,10 @@
 // type and texel fetch kind, picked once per draw by BuildSamplerSetup.
 // Per quad: coordinates (cube face selection), LOD per lane, the level plan,
 // then level passes of four lanes each (point or linear, through the
-// address modes), blended between mip levels.
+// address modes), blended between mip levels. The common quad-uniform
+// 2-D case (one LOD for the quad, LINEAR filters) runs sample_soa.h's
+// channel-split SSE2 pass or, on CPUs with AVX2, sample_avx2.h's; both
+// give the general path's bits.
 #include "core/texture/sample_quad.h"
 
 #include "core/texture/cube_face.h"
