@@ -24,7 +24,7 @@
 #include "core/texture/sample_soa.h"
 #include "core/texture/texture_view.h"
 
-#if SOFT9_SAMPLE_SIMD && defined(__GNUC__) && !defined(__AVX2__)
+#if SOFT9_SAMPLE_SIMD && defined(__GNUC__)
 #define SOFT9_SAMPLE_AVX2 1
 #include <immintrin.h>
 #define SOFT9_AVX2_FUNCTION __attribute__((target("avx2"), always_inline)) inline

@@ -557,6 +557,7 @@ void UniformBytesChannels(const SamplerSetup& s, const UniformPlan& plan, const 
 template <class Fetcher>
 [[gnu::noinline]] void SampleUniform2DSse2(const SamplerSetup& s, const UniformPlan& plan, const float* u,
                                            const float* v, Float4* out, float* channels, unsigned stride) {
+    if constexpr (!kByteFetch<Fetcher> && !kFloatFetch<Fetcher>) return;  // never planned uniform
     if constexpr (kByteFetch<Fetcher>) {
         constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
         if (!s.srgb) {
