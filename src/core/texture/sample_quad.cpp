@@ -2,19 +2,39 @@
 // type and texel fetch kind, picked once per draw by BuildSamplerSetup.
 // Per quad: coordinates (cube face selection), LOD per lane, the level plan,
 // then level passes of four lanes each (point or linear, through the
-// address modes), blended between mip levels.
+// address modes), blended between mip levels. The common quad-uniform
+// 2-D case (one LOD for the quad, LINEAR filters) runs sample_soa.h's
+// channel-split SSE2 pass or, on CPUs with AVX2, sample_avx2.h's; both
+// give the general path's bits.
 #include "core/texture/sample_quad.h"
 
 #include "core/texture/cube_face.h"
 #include "core/texture/sample_simd.h"
+#include "core/texture/sample_avx2.h"
+#include "core/texture/sample_soa.h"
 #include "core/texture/texel_fetch.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 namespace soft9 {
 namespace {
+
+#if SOFT9_SAMPLE_AVX2
+// Whether the CPU (and the OS, which must save the YMM registers) offers
+// AVX2; __builtin_cpu_init because this may run before libgcc's own
+// constructor has filled in the CPU model.
+bool CpuHasAvx2() {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+}
+
+// Whether the quad-uniform 2-D pass runs its AVX2 form (sample_avx2.h).
+std::atomic<bool> g_sampleAvx2{CpuHasAvx2()};
+#endif
 
 // The texel-space coordinates of one level pass: per lane the face (0 but
 // for cube maps) and up to three normalized coordinates.
@@ -442,73 +462,157 @@ void UniformTrilinear2D(const SamplerSetup& s, unsigned level0, unsigned level1,
     for (int l = 0; l < 4; ++l) _mm_storeu_ps(&out[l].r, Texels::Finish(a[l]));
 }
 
-// SampleQuadImpl below for the common case of 2-D textures sampled with
-// the quad's own LOD (texld, fixed function), LINEAR MIN and MAG filters,
-// no BORDER and no anisotropy: every lane then has the quad's lambda, so the
-// level plan is one lane's (PlanLevels' arithmetic, once) and each level
-// pass reads one level. The same operations as the general path, so the
-// same bits. False: not this case (the general path runs).
+// The common case of 2-D textures: LINEAR MIN and MAG filters, no BORDER
+// and no anisotropy, and one lambda for the whole quad (always for the
+// quad's own LOD, texld and the fixed function; for texldb / texldl when
+// the four lanes' bias / LOD have the same bits). The level plan is then
+// one lane's (PlanLevels' arithmetic, once) and each level pass reads one
+// level. The same operations as the general path, so the same bits.
+struct UniformPlan {
+    unsigned level0, level1;
+    float frac;  // weight of level1
+};
+
+inline bool SameFourBits(const float* x) {
+    uint32_t b[4];
+    std::memcpy(b, x, sizeof b);
+    return b[0] == b[1] && b[0] == b[2] && b[0] == b[3];
+}
+
 template <class Fetcher>
-bool SampleQuadUniform2D(const SamplerSetup& s, const float* u, const float* v, const float* w, Float4* out) {
-    constexpr bool kBytes =
-        std::is_same_v<Fetcher, texel_fetch::A8R8G8B8> || std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
-    constexpr bool kFloats = std::is_same_v<Fetcher, texel_fetch::Float4Texels>;
-    if constexpr (!kBytes && !kFloats) {
+constexpr bool kByteFetch =
+    std::is_same_v<Fetcher, texel_fetch::A8R8G8B8> || std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+template <class Fetcher>
+constexpr bool kFloatFetch = std::is_same_v<Fetcher, texel_fetch::Float4Texels>;
+
+// False: not the uniform case (the general path runs).
+template <class Fetcher>
+bool PlanUniform2D(const SamplerSetup& s, const float* u, const float* v, LodInput lodInput,
+                   const float* lod, UniformPlan* plan) {
+    if constexpr (!kByteFetch<Fetcher> && !kFloatFetch<Fetcher>) {
         return false;
     } else {
         if (s.anyBorder || s.anisotropy > 1 || s.magFilter != FilterKind::Linear ||
-            s.minFilter != FilterKind::Linear || (kFloats && s.srgb)) {
+            s.minFilter != FilterKind::Linear || (kFloatFetch<Fetcher> && s.srgb)) {
             return false;
         }
         float lambda = 1.0f;  // !needsLod: one level, lambda cannot matter
         if (s.needsLod) {
-            const Footprint f = QuadFootprint<TextureType::Texture2D>(s, u, v, w, 0);
-            const float major2 = std::max(f.lengthX2, f.lengthY2);
-            const float quadLambda = 0.5f * std::log2(major2);
-            lambda = quadLambda + s.lodBias + 0.0f;
+            if (lodInput != LodInput::Implicit && !SameFourBits(lod)) return false;
+            if (lodInput == LodInput::Explicit) {
+                lambda = lod[0] + s.lodBias;
+            } else {
+                // QuadFootprint's arithmetic for 2-D, inline.
+                const float dux = (u[1] - u[0]) * s.baseSize[0], dvx = (v[1] - v[0]) * s.baseSize[1];
+                const float duy = (u[2] - u[0]) * s.baseSize[0], dvy = (v[2] - v[0]) * s.baseSize[1];
+                const float lengthX2 = 0.0f + dux * dux + dvx * dvx, lengthY2 = 0.0f + duy * duy + dvy * dvy;
+                const float major2 = std::max(lengthX2, lengthY2);
+                const float quadLambda = 0.5f * std::log2(major2);
+                lambda = quadLambda + s.lodBias + (lodInput == LodInput::Bias ? lod[0] : 0.0f);
+            }
         }
         // PlanLevels for one lane.
-        unsigned level0 = s.firstLevel, level1 = s.firstLevel;
-        float frac = 0.0f;
+        plan->level0 = plan->level1 = s.firstLevel;
+        plan->frac = 0.0f;
         if (lambda > 0.0f && s.mip != MipMode::None) {
             float lc = lambda;
             const float first = float(s.firstLevel), last = float(s.lastLevel);
             lc = lc >= first ? lc : first;
             lc = lc <= last ? lc : last;
             if (s.mip == MipMode::Point) {
-                level0 = level1 = unsigned(std::min(int(lc + 0.5f), int(s.lastLevel)));
+                plan->level0 = plan->level1 = unsigned(std::min(int(lc + 0.5f), int(s.lastLevel)));
             } else {
                 const int l0 = int(lc);
                 const int l1 = std::min(l0 + 1, int(s.lastLevel));
-                level0 = unsigned(l0);
-                level1 = unsigned(l1);
-                frac = l1 == l0 ? 0.0f : lc - float(l0);
-            }
-        }
-        if constexpr (kFloats) {
-            UniformTrilinear2D(s, level0, level1, frac, u, v, FloatTexels{}, out);
-        } else {
-            constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
-            if (s.srgb) {
-                UniformTrilinear2D(s, level0, level1, frac, u, v, TableByteTexels{s.colorTable, s.alphaTable, opaque},
-                                   out);
-            } else {
-                UniformTrilinear2D(s, level0, level1, frac, u, v, UnormByteTexels{opaque ? 0xff000000u : 0u}, out);
+                plan->level0 = unsigned(l0);
+                plan->level1 = unsigned(l1);
+                plan->frac = l1 == l0 ? 0.0f : lc - float(l0);
             }
         }
         return true;
     }
 }
-#endif
 
-template <class Fetcher, TextureType Type>
-void SampleQuadImpl(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
-                    const float* lod, Float4* out) {
-#if SOFT9_SAMPLE_SIMD
-    if constexpr (Type == TextureType::Texture2D) {
-        if (lodInput == LodInput::Implicit && SampleQuadUniform2D<Fetcher>(s, u, v, w, out)) return;
+// The plan's levels of an A8R8G8B8 / X8R8G8B8 texture without sRGB,
+// blended, as channel registers (r, g, b, a) of the four lanes
+// (sample_soa.h).
+template <bool kOpaque>
+void UniformBytesChannels(const SamplerSetup& s, const UniformPlan& plan, const float* u, const float* v,
+                          __m128 out[4]) {
+    const sample_soa::AxisCoord cu = sample_soa::ReduceAxis(s.address[0], u);
+    const sample_soa::AxisCoord cv = sample_soa::ReduceAxis(s.address[1], v);
+    sample_soa::BilinearLevel<kOpaque>(s.texture->levels[0][plan.level0], cu, cv, out);
+    if (plan.frac > 0.0f) {
+        __m128 second[4];
+        sample_soa::BilinearLevel<kOpaque>(s.texture->levels[0][plan.level1], cu, cv, second);
+        const __m128 f = _mm_set1_ps(plan.frac);
+#pragma GCC unroll 4
+        for (int c = 0; c < (kOpaque ? 3 : 4); ++c) out[c] = sample_simd::Lerp(out[c], second[c], f);
+    }
+}
+
+// The uniform case through the SSE2 passes (sample_soa.h for bytes
+// without sRGB, the Float4-per-lane pass otherwise), kept out of line so
+// that the AVX2 case's callers stay small.
+template <class Fetcher>
+[[gnu::noinline]] void SampleUniform2DSse2(const SamplerSetup& s, const UniformPlan& plan, const float* u,
+                                           const float* v, Float4* out, float* channels, unsigned stride) {
+    if constexpr (!kByteFetch<Fetcher> && !kFloatFetch<Fetcher>) return;  // never planned uniform
+    if constexpr (kByteFetch<Fetcher>) {
+        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+        if (!s.srgb) {
+            __m128 c[4];
+            UniformBytesChannels<opaque>(s, plan, u, v, c);
+            if (channels) {
+                for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(channels + k * stride, c[k]);
+            } else {
+                sample_soa::Transpose(c);
+                for (unsigned l = 0; l < 4; ++l) _mm_storeu_ps(&out[l].r, c[l]);
+            }
+            return;
+        }
+    }
+    Float4 texels[4];
+    Float4* aos = channels ? texels : out;
+    if constexpr (kFloatFetch<Fetcher>) {
+        UniformTrilinear2D(s, plan.level0, plan.level1, plan.frac, u, v, FloatTexels{}, aos);
+    } else if constexpr (kByteFetch<Fetcher>) {
+        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+        UniformTrilinear2D(s, plan.level0, plan.level1, plan.frac, u, v,
+                           TableByteTexels{s.colorTable, s.alphaTable, opaque}, aos);
+    }
+    if (channels) {
+        __m128 m[4];
+        for (unsigned l = 0; l < 4; ++l) m[l] = _mm_loadu_ps(&texels[l].r);
+        sample_soa::Transpose(m);
+        for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(channels + k * stride, m[k]);
+    }
+}
+
+// The uniform case as (r, g, b, a) per lane (Float4 out[4]) or as
+// channels (channels != nullptr: channel c of lane l at channels[c *
+// stride + l]).
+template <class Fetcher>
+[[gnu::always_inline]] inline void SampleUniform2D(const SamplerSetup& s, const UniformPlan& plan, const float* u,
+                                                   const float* v, Float4* out, float* channels, unsigned stride) {
+#if SOFT9_SAMPLE_AVX2
+    if constexpr (kByteFetch<Fetcher>) {
+        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+        if (!s.srgb && g_sampleAvx2.load(std::memory_order_relaxed) &&
+            sample_avx2::UniformBytes<opaque>(*s.texture, s.address, plan.level0, plan.level1, plan.frac, u, v,
+                                              channels, stride, out)) {
+            return;
+        }
     }
 #endif
+    SampleUniform2DSse2<Fetcher>(s, plan, u, v, out, channels, stride);
+}
+#endif
+
+// Every case: per-lane LOD, level plan and level passes.
+template <class Fetcher, TextureType Type>
+[[gnu::noinline]] void SampleQuadGeneral(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
+                       const float* lod, Float4* out) {
     PassCoords centre;
     PrepareCoords<Type>(u, v, w, &centre);
 
@@ -568,6 +672,59 @@ void SampleQuadImpl(const SamplerSetup& s, const float* u, const float* v, const
     }
 }
 
+// The routines: (r, g, b, a) per lane, or channel by channel.
+template <class Fetcher, TextureType Type>
+void SampleQuadImpl(const SamplerSetup& s, const float* u, const float* v, const float* w, LodInput lodInput,
+                    const float* lod, Float4* out) {
+#if SOFT9_SAMPLE_SIMD
+    if constexpr (Type == TextureType::Texture2D) {
+        UniformPlan plan;
+        if (PlanUniform2D<Fetcher>(s, u, v, lodInput, lod, &plan)) {
+            SampleUniform2D<Fetcher>(s, plan, u, v, out, nullptr, 0);
+            return;
+        }
+    }
+#endif
+    SampleQuadGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, out);
+}
+
+// The general path's result split by channel.
+template <class Fetcher, TextureType Type>
+[[gnu::noinline]] void SampleQuadChannelsGeneral(const SamplerSetup& s, const float* u, const float* v,
+                                                 const float* w, LodInput lodInput, const float* lod, float* out,
+                                                 unsigned stride) {
+    Float4 texels[4];
+    SampleQuadGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, texels);
+#if SOFT9_SAMPLE_SIMD
+    __m128 m[4];
+    for (unsigned l = 0; l < 4; ++l) m[l] = _mm_loadu_ps(&texels[l].r);
+    sample_soa::Transpose(m);
+    for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(out + k * stride, m[k]);
+#else
+    for (unsigned l = 0; l < 4; ++l) {
+        out[l] = texels[l].r;
+        out[stride + l] = texels[l].g;
+        out[2 * stride + l] = texels[l].b;
+        out[3 * stride + l] = texels[l].a;
+    }
+#endif
+}
+
+template <class Fetcher, TextureType Type>
+void SampleQuadChannelsImpl(const SamplerSetup& s, const float* u, const float* v, const float* w,
+                            LodInput lodInput, const float* lod, float* out, unsigned stride) {
+#if SOFT9_SAMPLE_SIMD
+    if constexpr (Type == TextureType::Texture2D) {
+        UniformPlan plan;
+        if (PlanUniform2D<Fetcher>(s, u, v, lodInput, lod, &plan)) {
+            SampleUniform2D<Fetcher>(s, plan, u, v, nullptr, out, stride);
+            return;
+        }
+    }
+#endif
+    SampleQuadChannelsGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, out, stride);
+}
+
 template <class Fetcher>
 SampleQuadRoutine PickForType(TextureType type) {
     switch (type) {
@@ -577,7 +734,26 @@ SampleQuadRoutine PickForType(TextureType type) {
     }
 }
 
+template <class Fetcher>
+SampleQuadChannelsRoutine PickChannelsForType(TextureType type) {
+    switch (type) {
+        case TextureType::Cube: return &SampleQuadChannelsImpl<Fetcher, TextureType::Cube>;
+        case TextureType::Volume: return &SampleQuadChannelsImpl<Fetcher, TextureType::Volume>;
+        default: return &SampleQuadChannelsImpl<Fetcher, TextureType::Texture2D>;
+    }
+}
+
 }  // namespace
+
+bool UseSampleQuadAvx2(bool enable) {
+#if SOFT9_SAMPLE_AVX2
+    g_sampleAvx2.store(enable && CpuHasAvx2(), std::memory_order_relaxed);
+    return g_sampleAvx2.load(std::memory_order_relaxed);
+#else
+    (void)enable;
+    return false;
+#endif
+}
 
 SampleQuadRoutine PickSampleQuadRoutine(TextureType type, TexelFetchKind fetch) {
     switch (fetch) {
@@ -585,6 +761,15 @@ SampleQuadRoutine PickSampleQuadRoutine(TextureType type, TexelFetchKind fetch) 
         case TexelFetchKind::X8R8G8B8: return PickForType<texel_fetch::X8R8G8B8>(type);
         case TexelFetchKind::Float4: return PickForType<texel_fetch::Float4Texels>(type);
         default: return PickForType<texel_fetch::Decoded>(type);
+    }
+}
+
+SampleQuadChannelsRoutine PickSampleQuadChannelsRoutine(TextureType type, TexelFetchKind fetch) {
+    switch (fetch) {
+        case TexelFetchKind::A8R8G8B8: return PickChannelsForType<texel_fetch::A8R8G8B8>(type);
+        case TexelFetchKind::X8R8G8B8: return PickChannelsForType<texel_fetch::X8R8G8B8>(type);
+        case TexelFetchKind::Float4: return PickChannelsForType<texel_fetch::Float4Texels>(type);
+        default: return PickChannelsForType<texel_fetch::Decoded>(type);
     }
 }
 
