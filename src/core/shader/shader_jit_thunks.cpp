@@ -1,10 +1,10 @@
 // The thunks compiled routines call (shader_jit_thunks.h). Each is the
-// interpreter's own formula over the 16 lanes: Interpreter::Sample for the
+// interpreter's own code over the 16 lanes: SampleShaderLanes for the
 // texture reads, shader_math for the library maths.
 #include "core/shader/shader_jit_thunks.h"
 
 #include "core/shader/shader_math.h"
-#include "core/texture/sample_quad.h"
+#include "core/shader/shader_sample_lanes.h"
 
 #include <cmath>
 
@@ -14,25 +14,7 @@ void soft9_jit_sample(const soft9::ShaderJitArgs* args, uint32_t stage, uint32_t
                       const float* extra, float* out) {
     using namespace soft9;
     const SamplerSetup* setup = args->samplers && stage < args->samplerCount ? args->samplers[stage] : nullptr;
-    for (unsigned q = 0; q < kShaderLanes; q += 4) {
-        Float4 texel[4] = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
-        if (setup && ((args->exec >> q) & 0xF)) {
-            const float* u = coords + q;
-            const float* v = coords + kShaderLanes + q;
-            const float* w = coords + 2 * kShaderLanes + q;
-            switch (LodInput(mode)) {
-            case LodInput::Implicit: SampleQuad(*setup, u, v, w, texel); break;
-            case LodInput::Bias: SampleQuadBias(*setup, u, v, w, extra + q, texel); break;
-            case LodInput::Explicit: SampleQuadLod(*setup, u, v, w, extra + q, texel); break;
-            }
-        }
-        for (unsigned i = 0; i < 4; ++i) {
-            out[q + i] = texel[i].r;
-            out[kShaderLanes + q + i] = texel[i].g;
-            out[2 * kShaderLanes + q + i] = texel[i].b;
-            out[3 * kShaderLanes + q + i] = texel[i].a;
-        }
-    }
+    SampleShaderLanes(setup, args->exec, coords, LodInput(mode), extra, out);
 }
 
 void soft9_jit_constant_relative(const soft9::ShaderJitArgs* args, uint32_t index, const int32_t* offsets,

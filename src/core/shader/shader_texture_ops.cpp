@@ -4,6 +4,7 @@
 // texcoord / texcrd, texbem(l), texreg2*, texm3x2*, texm3x3*, texdp3*,
 // texdepth), each as its reference page defines it.
 #include "core/shader/shader_interpreter.h"
+#include "core/shader/shader_sample_lanes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,22 +15,8 @@ namespace shader_engine {
 void Interpreter::Sample(unsigned stage, const LaneVec4& coords, LodInput mode, const float* extra,
                          LaneVec4& out) const {
     const SamplerSetup* setup = samplers_ && stage < SamplerCount() ? samplers_[stage] : nullptr;
-    for (unsigned q = 0; q < kShaderLanes; q += 4) {
-        // The sampler writes the quad's channels straight into out's lanes.
-        float* texel = &out.c[0][q];
-        if (setup && ((exec_ >> q) & 0xF)) {
-            const float* u = coords.c[0] + q;
-            const float* v = coords.c[1] + q;
-            const float* w = coords.c[2] + q;
-            switch (mode) {
-            case LodInput::Implicit: SampleQuadChannels(*setup, u, v, w, texel, kShaderLanes); break;
-            case LodInput::Bias: SampleQuadBiasChannels(*setup, u, v, w, extra + q, texel, kShaderLanes); break;
-            case LodInput::Explicit: SampleQuadLodChannels(*setup, u, v, w, extra + q, texel, kShaderLanes); break;
-            }
-        } else {
-            FillChannelsNoTexture(texel, kShaderLanes);
-        }
-    }
+    // The sampler writes the quads' channels straight into out's lanes.
+    SampleShaderLanes(setup, exec_, coords.c[0], mode, extra, out.c[0]);
 }
 
 void Interpreter::WriteDepth(const float* depth) {
