@@ -193,10 +193,28 @@ void Device::RunDraw(const DrawRequest& request) {
             list = &scratch.drawn;
         }
         const std::vector<AssembledPrimitive>& drawn = *list;
-        if (!setup.pretransformed)
-            AccumulateClipStatus(vertices, settings, &fixedFunction_.clipStatus.ClipUnion,
-                                 &fixedFunction_.clipStatus.ClipIntersection);
         screenCache.Reset();
+        // The triangles' clip codes, once per processed vertex (on the
+        // workers for a large draw); the clip status reads them too.
+        if (primitiveClass == PrimitiveClass::kTriangle)
+            PrepareScreenVertexCodes(vertices.processed.data(), vertices.processed.size(), settings, &screenCache);
+        if (!setup.pretransformed)
+            AccumulateClipStatus(vertices, settings, screenCache.clipCodes, &fixedFunction_.clipStatus.ClipUnion,
+                                 &fixedFunction_.clipStatus.ClipIntersection);
+        if (pixels && !drawObserver_ && primitiveClass == PrimitiveClass::kTriangle) {
+            // Triangles are built into screen primitives piece by piece on
+            // the workers, as they are set up and binned
+            // (RenderScreenTrianglePieces): the same triangles in the same
+            // order as the serial build below gives.
+            const size_t pieces = (drawn.size() + kScreenTrianglePiece - 1) / kScreenTrianglePiece;
+            RenderScreenTrianglePieces(unsigned(pieces), [&](unsigned piece, ScreenPrimitives* out) {
+                const size_t first = size_t(piece) * kScreenTrianglePiece;
+                BuildScreenTrianglePiece(vertices.processed.data(), vertices.order.data(), drawn.data() + first,
+                                         std::min(kScreenTrianglePiece, drawn.size() - first), settings, screenCache,
+                                         out);
+            }, *pixels);
+            continue;
+        }
         for (size_t first = 0; first == 0 || first < drawn.size(); first += partSize) {  // once when empty
             const size_t count = std::min(partSize, drawn.size() - first);
             BuildScreenPrimitives(vertices.processed.data(), vertices.processed.size(), vertices.order.data(),

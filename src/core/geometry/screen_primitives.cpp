@@ -4,6 +4,7 @@
 #include "core/geometry/screen_primitives.h"
 
 #include "core/geometry/clip_polygon.h"
+#include "core/sched/worker_pool.h"
 
 #include <algorithm>
 #include <cmath>
@@ -111,34 +112,76 @@ int ProvokingCorner(const AssembledPrimitive& primitive, unsigned cornerCount) {
     return 0;
 }
 
-class ScreenPrimitiveBuilder {
+// The planes a primitive is clipped against (ClipPlaneBit order), in clip
+// space, and which of them are on.
+class ClipPlaneSet {
 public:
-    ScreenPrimitiveBuilder(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
-                           const GeometrySettings& settings, ScreenPrimitives* out, ScreenVertexCache* cache)
-        : vertices_(vertices), order_(order), settings_(settings), mapping_(settings.viewport), out_(out),
-          cache_(cache) {
-        MakeClipPlanes();
-        // The previous output's vertices are gone: forget where they were.
-        if (cache_->screenIndex.size() != vertexCount) {
-            cache_->screenIndex.assign(vertexCount, ScreenVertexCache::kNone);
-            cache_->inOutput.clear();
+    ClipPlaneSet(const GeometrySettings& settings, const ViewportMapping& mapping) { Make(settings, mapping); }
+
+    const ClipPlane* Planes() const { return planes_; }
+
+    // Bit p set when the position is outside plane p (NaN counts as
+    // outside).
+    uint32_t OutsideMask(const Vec4& position) const {
+        uint32_t mask = 0;
+        for (unsigned plane = 0; plane < kMaxClipPlanes; ++plane) {
+            if ((activePlanes_ & (1u << plane)) == 0) continue;
+            if (!(PlaneDistance(planes_[plane], position) >= 0.0f)) mask |= 1u << plane;
         }
-        for (uint32_t vertex : cache_->inOutput) cache_->screenIndex[vertex] = ScreenVertexCache::kNone;
-        cache_->inOutput.clear();
-        vertexCount_ = vertexCount;
+        return mask;
     }
 
-    // Triangles: the clip codes and clip-plane bits of every processed
-    // vertex, worked out once for all the triangles that use it.
-    void PrepareClipCodes() {
-        if (settings_.pretransformed || !settings_.clipping || cache_->clipCodes.size() == vertexCount_) return;
-        cache_->clipCodes.resize(vertexCount_);
-        cache_->outside.resize(vertexCount_);
-        for (size_t i = 0; i < vertexCount_; ++i) {
-            cache_->clipCodes[i] = ClipCodes(vertices_[i].position, settings_);
-            cache_->outside[i] = OutsideMask(vertices_[i].position);
+private:
+    // The guard band in clip space: sx >= guardBandLeft is
+    // X + (1 + x/w) W/2 >= left, i.e. x/w >= 2 (left - X) / W - 1, i.e.
+    // x - a w >= 0 for w > 0 (the near and w planes come first); likewise
+    // for the other three edges with the y flip. A guard band narrower than
+    // the viewport is widened to it: the x/y planes never cut inside the
+    // view volume.
+    void Make(const GeometrySettings& settings, const ViewportMapping& mapping) {
+        float left = -1.0f, right = 1.0f, top = 1.0f, bottom = -1.0f;  // in x/w and y/w
+        if (mapping.halfWidth > 0.0f) {
+            left = std::fmin(-1.0f, (settings.guardBandLeft - mapping.left) / mapping.halfWidth - 1.0f);
+            right = std::fmax(1.0f, (settings.guardBandRight - mapping.left) / mapping.halfWidth - 1.0f);
+        }
+        if (mapping.halfHeight > 0.0f) {
+            top = std::fmax(1.0f, 1.0f - (settings.guardBandTop - mapping.top) / mapping.halfHeight);
+            bottom = std::fmin(-1.0f, 1.0f - (settings.guardBandBottom - mapping.top) / mapping.halfHeight);
+        }
+        planes_[kPlaneNear] = {{0.0f, 0.0f, 1.0f, 0.0f}, 0.0f};
+        planes_[kPlaneFar] = {{0.0f, 0.0f, -1.0f, 1.0f}, 0.0f};
+        planes_[kPlaneMinimumW] = {{0.0f, 0.0f, 0.0f, 1.0f}, -kMinimumClipW};
+        planes_[kPlaneGuardLeft] = {{1.0f, 0.0f, 0.0f, -left}, 0.0f};
+        planes_[kPlaneGuardRight] = {{-1.0f, 0.0f, 0.0f, right}, 0.0f};
+        planes_[kPlaneGuardTop] = {{0.0f, -1.0f, 0.0f, top}, 0.0f};
+        planes_[kPlaneGuardBottom] = {{0.0f, 1.0f, 0.0f, -bottom}, 0.0f};
+        activePlanes_ = (1u << kPlaneUser0) - 1;
+        for (unsigned plane = 0; plane < kUserClipPlanes; ++plane) {
+            planes_[kPlaneUser0 + plane] = {settings.userClipPlanes[plane], 0.0f};
+            if (settings.userClipPlaneMask & (1u << plane)) activePlanes_ |= 1u << (kPlaneUser0 + plane);
         }
     }
+
+    ClipPlane planes_[kMaxClipPlanes]{};
+    uint32_t activePlanes_ = 0;
+};
+
+// Where the builder finds the ScreenVertex a processed vertex already has
+// in the output: screenIndex[processed - base] for processed vertices in
+// [base, base + span), or nowhere (every corner maps on its own).
+struct VertexSharing {
+    uint32_t* screenIndex = nullptr;
+    uint32_t base = 0;
+    std::vector<uint32_t>* inOutput = nullptr;  // the processed vertices whose entry is set
+};
+
+class ScreenPrimitiveBuilder {
+public:
+    ScreenPrimitiveBuilder(const ProcessedVertex* vertices, const uint32_t* order, const GeometrySettings& settings,
+                           const ScreenVertexCache& codes, VertexSharing sharing, ScreenPrimitives* out)
+        : vertices_(vertices), order_(order), settings_(settings), mapping_(settings.viewport),
+          planes_(settings, mapping_), out_(out), clipCodes_(codes.clipCodes.data()),
+          outside_(codes.outside.data()), sharing_(sharing) {}
 
     void Point(const AssembledPrimitive& primitive) {
         const ProcessedVertex& vertex = Corner(primitive, 0);
@@ -168,11 +211,11 @@ public:
             if (!ToScreen(*corners[0], mapping_, &screen[0]) || !ToScreen(*corners[1], mapping_, &screen[1])) return;
         } else {
             if ((ClipCodes(corners[0]->position, settings_) & ClipCodes(corners[1]->position, settings_)) != 0) return;
-            const uint32_t outside0 = OutsideMask(corners[0]->position);
-            const uint32_t outside1 = OutsideMask(corners[1]->position);
+            const uint32_t outside0 = planes_.OutsideMask(corners[0]->position);
+            const uint32_t outside1 = planes_.OutsideMask(corners[1]->position);
             if ((outside0 & outside1) != 0) return;
             ClipVertex a{*corners[0], 0}, b{*corners[1], 1};
-            if ((outside0 | outside1) != 0 && !ClipLineToPlanes(&a, &b, planes_, outside0 | outside1)) return;
+            if ((outside0 | outside1) != 0 && !ClipLineToPlanes(&a, &b, planes_.Planes(), outside0 | outside1)) return;
             if (!ToScreen(a.vertex, mapping_, &screen[0]) || !ToScreen(b.vertex, mapping_, &screen[1])) return;
             cornerOf[0] = a.corner;
             cornerOf[1] = b.corner;
@@ -198,9 +241,9 @@ public:
         if (!settings_.pretransformed && settings_.clipping) {
             // Trivial reject against the real view volume: a triangle wholly
             // past x = w is gone even when the guard band holds it.
-            const DWORD* codes = cache_->clipCodes.data();
+            const DWORD* codes = clipCodes_;
             if ((codes[processed[0]] & codes[processed[1]] & codes[processed[2]]) != 0) return;
-            const uint32_t* outside = cache_->outside.data();
+            const uint32_t* outside = outside_;
             if ((outside[processed[0]] & outside[processed[1]] & outside[processed[2]]) != 0) return;
             const uint32_t clipMask = outside[processed[0]] | outside[processed[1]] | outside[processed[2]];
             if (clipMask != 0) {
@@ -214,7 +257,7 @@ public:
         ScreenVertex computed[3];
         const ScreenVertex* screen[3];
         for (unsigned i = 0; i < 3; ++i) {
-            const uint32_t index = cache_->screenIndex[processed[i]];
+            const uint32_t index = SharedIndex(processed[i]);
             if (index != ScreenVertexCache::kNone) {
                 screen[i] = &out_->vertices[index];
                 continue;
@@ -225,16 +268,25 @@ public:
         if (IsCulled(*screen[0], *screen[1], *screen[2], settings_.cullMode)) return;
         uint32_t index[3];
         for (unsigned i = 0; i < 3; ++i) {
-            index[i] = cache_->screenIndex[processed[i]];
+            index[i] = SharedIndex(processed[i]);
             if (index[i] != ScreenVertexCache::kNone) continue;
             index[i] = Append(computed[i]);  // `screen` may dangle from here on
-            cache_->screenIndex[processed[i]] = index[i];
-            cache_->inOutput.push_back(processed[i]);
+            Share(processed[i], index[i]);
         }
         out_->primitives.push_back({{index[0], index[1], index[2]}, index[provoking]});
     }
 
 private:
+    uint32_t SharedIndex(uint32_t processed) const {
+        return sharing_.screenIndex ? sharing_.screenIndex[processed - sharing_.base] : ScreenVertexCache::kNone;
+    }
+
+    void Share(uint32_t processed, uint32_t index) {
+        if (!sharing_.screenIndex) return;
+        sharing_.screenIndex[processed - sharing_.base] = index;
+        sharing_.inOutput->push_back(processed);
+    }
+
     // A corner of a triangle that is not clipped, on the screen: false when
     // it has no screen position (w <= 0 with clipping off, or not finite),
     // which drops the triangle.
@@ -257,7 +309,7 @@ private:
         int cornerOf[kMaxClipPolygonVertices] = {0, 1, 2};
         ClipVertex polygon[kMaxClipPolygonVertices];
         for (unsigned i = 0; i < 3; ++i) polygon[i] = {*corners[i], static_cast<int>(i)};
-        const unsigned count = ClipPolygonToPlanes(polygon, 3, planes_, clipMask);
+        const unsigned count = ClipPolygonToPlanes(polygon, 3, planes_.Planes(), clipMask);
         if (count == 0) return;
         for (unsigned i = 0; i < count; ++i) {
             if (!ToScreen(polygon[i].vertex, mapping_, &screen[i])) return;
@@ -310,63 +362,41 @@ private:
         }
     }
 
-    // Bit p set when the position is outside planes_[p] (NaN counts as
-    // outside).
-    uint32_t OutsideMask(const Vec4& position) const {
-        uint32_t mask = 0;
-        for (unsigned plane = 0; plane < kMaxClipPlanes; ++plane) {
-            if ((activePlanes_ & (1u << plane)) == 0) continue;
-            if (!(PlaneDistance(planes_[plane], position) >= 0.0f)) mask |= 1u << plane;
-        }
-        return mask;
-    }
-
-    // The guard band in clip space: sx >= guardBandLeft is
-    // X + (1 + x/w) W/2 >= left, i.e. x/w >= 2 (left - X) / W - 1, i.e.
-    // x - a w >= 0 for w > 0 (the near and w planes come first); likewise
-    // for the other three edges with the y flip. A guard band narrower than
-    // the viewport is widened to it: the x/y planes never cut inside the
-    // view volume.
-    void MakeClipPlanes() {
-        float left = -1.0f, right = 1.0f, top = 1.0f, bottom = -1.0f;  // in x/w and y/w
-        if (mapping_.halfWidth > 0.0f) {
-            left = std::fmin(-1.0f, (settings_.guardBandLeft - mapping_.left) / mapping_.halfWidth - 1.0f);
-            right = std::fmax(1.0f, (settings_.guardBandRight - mapping_.left) / mapping_.halfWidth - 1.0f);
-        }
-        if (mapping_.halfHeight > 0.0f) {
-            top = std::fmax(1.0f, 1.0f - (settings_.guardBandTop - mapping_.top) / mapping_.halfHeight);
-            bottom = std::fmin(-1.0f, 1.0f - (settings_.guardBandBottom - mapping_.top) / mapping_.halfHeight);
-        }
-        planes_[kPlaneNear] = {{0.0f, 0.0f, 1.0f, 0.0f}, 0.0f};
-        planes_[kPlaneFar] = {{0.0f, 0.0f, -1.0f, 1.0f}, 0.0f};
-        planes_[kPlaneMinimumW] = {{0.0f, 0.0f, 0.0f, 1.0f}, -kMinimumClipW};
-        planes_[kPlaneGuardLeft] = {{1.0f, 0.0f, 0.0f, -left}, 0.0f};
-        planes_[kPlaneGuardRight] = {{-1.0f, 0.0f, 0.0f, right}, 0.0f};
-        planes_[kPlaneGuardTop] = {{0.0f, -1.0f, 0.0f, top}, 0.0f};
-        planes_[kPlaneGuardBottom] = {{0.0f, 1.0f, 0.0f, -bottom}, 0.0f};
-        activePlanes_ = (1u << kPlaneUser0) - 1;
-        for (unsigned plane = 0; plane < kUserClipPlanes; ++plane) {
-            planes_[kPlaneUser0 + plane] = {settings_.userClipPlanes[plane], 0.0f};
-            if (settings_.userClipPlaneMask & (1u << plane)) activePlanes_ |= 1u << (kPlaneUser0 + plane);
-        }
-    }
-
     const ProcessedVertex* vertices_;
     const uint32_t* order_;
     const GeometrySettings& settings_;
     ViewportMapping mapping_;
-    ClipPlane planes_[kMaxClipPlanes]{};
-    uint32_t activePlanes_ = 0;
+    ClipPlaneSet planes_;
     ScreenPrimitives* out_;
-    ScreenVertexCache* cache_;
-    size_t vertexCount_ = 0;
+    const DWORD* clipCodes_;
+    const uint32_t* outside_;
+    VertexSharing sharing_;
 };
 
 }  // namespace
 
-void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
-                           const AssembledPrimitive* primitives, size_t primitiveCount, PrimitiveClass primitiveClass,
-                           const GeometrySettings& settings, ScreenPrimitives* out, ScreenVertexCache* cache) {
+// Processed vertices per task when their clip codes are spread over the workers.
+constexpr size_t kCodesPerTask = 8192;
+
+void PrepareScreenVertexCodes(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
+                              ScreenVertexCache* cache) {
+    if (settings.pretransformed || !settings.clipping || cache->clipCodes.size() == vertexCount) return;
+    cache->clipCodes.resize(vertexCount);
+    cache->outside.resize(vertexCount);
+    const ClipPlaneSet planes(settings, ViewportMapping(settings.viewport));
+    const auto codeRange = [&](unsigned task) {
+        const size_t first = size_t(task) * kCodesPerTask, stop = std::min(vertexCount, first + kCodesPerTask);
+        for (size_t i = first; i < stop; ++i) {
+            cache->clipCodes[i] = ClipCodes(vertices[i].position, settings);
+            cache->outside[i] = planes.OutsideMask(vertices[i].position);
+        }
+    };
+    WorkerPool::Instance().ParallelFor(unsigned((vertexCount + kCodesPerTask - 1) / kCodesPerTask), codeRange);
+}
+
+namespace {
+
+void StartOutput(PrimitiveClass primitiveClass, size_t primitiveCount, ScreenPrimitives* out) {
     out->primitiveClass = primitiveClass;
     out->vertices.clear();
     out->primitives.clear();
@@ -374,15 +404,65 @@ void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, 
         primitiveClass == PrimitiveClass::kPoint ? 1 : primitiveClass == PrimitiveClass::kLine ? 2 : 3;
     out->vertices.reserve(primitiveCount * cornerCount);
     out->primitives.reserve(primitiveCount);
+}
 
-    ScreenPrimitiveBuilder builder(vertices, vertexCount, order, settings, out, cache);
-    if (primitiveClass == PrimitiveClass::kTriangle) builder.PrepareClipCodes();
+}  // namespace
+
+void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
+                           const AssembledPrimitive* primitives, size_t primitiveCount, PrimitiveClass primitiveClass,
+                           const GeometrySettings& settings, ScreenPrimitives* out, ScreenVertexCache* cache) {
+    StartOutput(primitiveClass, primitiveCount, out);
+    if (primitiveClass == PrimitiveClass::kTriangle) PrepareScreenVertexCodes(vertices, vertexCount, settings, cache);
+    // The previous output's vertices are gone: forget where they were.
+    if (cache->screenIndex.size() != vertexCount) {
+        cache->screenIndex.assign(vertexCount, ScreenVertexCache::kNone);
+        cache->inOutput.clear();
+    }
+    for (uint32_t vertex : cache->inOutput) cache->screenIndex[vertex] = ScreenVertexCache::kNone;
+    cache->inOutput.clear();
+
+    ScreenPrimitiveBuilder builder(vertices, order, settings, *cache,
+                                   VertexSharing{cache->screenIndex.data(), 0, &cache->inOutput}, out);
     for (size_t i = 0; i < primitiveCount; ++i) {
         switch (primitiveClass) {
         case PrimitiveClass::kPoint: builder.Point(primitives[i]); break;
         case PrimitiveClass::kLine: builder.Line(primitives[i]); break;
         case PrimitiveClass::kTriangle: builder.Triangle(primitives[i]); break;
         }
+    }
+}
+
+void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* order,
+                              const AssembledPrimitive* primitives, size_t primitiveCount,
+                              const GeometrySettings& settings, const ScreenVertexCache& codes, ScreenPrimitives* out) {
+    StartOutput(PrimitiveClass::kTriangle, primitiveCount, out);
+    // The piece shares screen vertices through a table over the span of
+    // processed vertices it uses, kept per thread (all kNone between
+    // pieces: the entries set are reset after the piece). A piece whose
+    // span is too wide for the table maps every corner on its own: the
+    // values are the same, there are only more of them.
+    constexpr uint32_t kMaxSharedSpan = 1u << 18;
+    thread_local std::vector<uint32_t> screenIndex;
+    thread_local std::vector<uint32_t> inOutput;
+    uint32_t lowest = UINT32_MAX, highest = 0;
+    for (size_t i = 0; i < primitiveCount; ++i) {
+        for (uint32_t position : primitives[i].vertex) {
+            const uint32_t processed = order[position];
+            lowest = std::min(lowest, processed);
+            highest = std::max(highest, processed);
+        }
+    }
+    VertexSharing sharing;
+    if (primitiveCount > 0 && highest - lowest < kMaxSharedSpan) {
+        const size_t span = size_t(highest - lowest) + 1;
+        if (screenIndex.size() < span) screenIndex.resize(span, ScreenVertexCache::kNone);
+        inOutput.clear();
+        sharing = VertexSharing{screenIndex.data(), lowest, &inOutput};
+    }
+    ScreenPrimitiveBuilder builder(vertices, order, settings, codes, sharing, out);
+    for (size_t i = 0; i < primitiveCount; ++i) builder.Triangle(primitives[i]);
+    if (sharing.screenIndex) {
+        for (uint32_t processed : inOutput) screenIndex[processed - lowest] = ScreenVertexCache::kNone;
     }
 }
 

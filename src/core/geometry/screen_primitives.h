@@ -91,6 +91,13 @@ struct ScreenVertexCache {
     }
 };
 
+// Fills the cache's clipCodes and outside for the `vertexCount` processed
+// vertices, unless they are there already (nothing for pre-transformed
+// vertices or with clipping off). Every vertex is independent of the others,
+// so a large draw's are spread over the worker threads.
+void PrepareScreenVertexCodes(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
+                              ScreenVertexCache* cache);
+
 // Runs steps 1-4 over `primitives`, whose vertex positions index `order`
 // (order[position] is the index into `vertices` of that draw vertex; this
 // is how indexed draws share processed vertices). Clears and fills `out`.
@@ -103,6 +110,16 @@ struct ScreenVertexCache {
 void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
                            const AssembledPrimitive* primitives, size_t primitiveCount, PrimitiveClass primitiveClass,
                            const GeometrySettings& settings, ScreenPrimitives* out, ScreenVertexCache* cache);
+
+// Triangles only, for building one draw's triangles in pieces on several
+// threads at once: `codes` holds the clip codes of PrepareScreenVertexCodes
+// and is only read (its screenIndex is not used), and the triangles of the
+// piece share screen vertices among themselves only. The piece's screen
+// triangles are the ones BuildScreenPrimitives makes from the same
+// primitives, in the same order, with the same vertex values.
+void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* order,
+                              const AssembledPrimitive* primitives, size_t primitiveCount,
+                              const GeometrySettings& settings, const ScreenVertexCache& codes, ScreenPrimitives* out);
 
 // The same for a whole list, with a cache of its own.
 void BuildScreenPrimitives(const ProcessedVertex* vertices, const uint32_t* order,

@@ -151,13 +151,14 @@ void DropPrimitivesWithInvalidVertices(const DrawVertices& vertices, std::vector
     });
 }
 
-void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings, DWORD* clipUnion,
-                          DWORD* clipIntersection) {
+void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings,
+                          const std::vector<DWORD>& codes, DWORD* clipUnion, DWORD* clipIntersection) {
+    const bool known = codes.size() == vertices.processed.size();
     for (size_t i = 0; i < vertices.processed.size(); ++i) {
         if (!vertices.valid[i]) continue;
-        const DWORD codes = ClipCodes(vertices.processed[i].position, settings);
-        *clipUnion |= codes;
-        *clipIntersection &= codes;
+        const DWORD vertexCodes = known ? codes[i] : ClipCodes(vertices.processed[i].position, settings);
+        *clipUnion |= vertexCodes;
+        *clipIntersection &= vertexCodes;
     }
 }
 

@@ -56,10 +56,12 @@ void DropPrimitivesWithInvalidVertices(const DrawVertices& vertices, std::vector
 void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup, const std::vector<int64_t>& sequence,
                          DrawVertices* out);
 
-// ORs and ANDs the D3DCS_* codes of every processed vertex into *clipUnion
-// and *clipIntersection (the clip status of D3DCLIPSTATUS9).
+// ORs and ANDs the D3DCS_* codes of every valid processed vertex into
+// *clipUnion and *clipIntersection (the clip status of D3DCLIPSTATUS9).
+// `codes` holds them already when it has one per processed vertex
+// (PrepareScreenVertexCodes); otherwise they are worked out here.
 struct GeometrySettings;
-void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings, DWORD* clipUnion,
-                          DWORD* clipIntersection);
+void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings,
+                          const std::vector<DWORD>& codes, DWORD* clipUnion, DWORD* clipIntersection);
 
 }  // namespace soft9

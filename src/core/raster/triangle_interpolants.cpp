@@ -36,6 +36,27 @@ public:
                 static_cast<float>(ddy)};
     }
 
+#if defined(__SSE2__)
+    // Two planes at once, one per lane (first, second), with Solve's
+    // operations in Solve's order: each lane's doubles and its rounding to
+    // float are Solve's.
+    void SolvePair(__m128d a0, __m128d a1, __m128d a2, AttributePlane* first, AttributePlane* second) const {
+        const __m128d dx1 = _mm_set1_pd(dx1_), dy1 = _mm_set1_pd(dy1_), dx2 = _mm_set1_pd(dx2_),
+                      dy2 = _mm_set1_pd(dy2_), inverse = _mm_set1_pd(inverseDeterminant_);
+        const __m128d da1 = _mm_sub_pd(a1, a0), da2 = _mm_sub_pd(a2, a0);
+        const __m128d ddx = _mm_mul_pd(_mm_sub_pd(_mm_mul_pd(da1, dy2), _mm_mul_pd(da2, dy1)), inverse);
+        const __m128d ddy = _mm_mul_pd(_mm_sub_pd(_mm_mul_pd(da2, dx1), _mm_mul_pd(da1, dx2)), inverse);
+        const __m128d atOrigin = _mm_add_pd(_mm_add_pd(a0, _mm_mul_pd(ddx, _mm_set1_pd(originOffsetX_))),
+                                            _mm_mul_pd(ddy, _mm_set1_pd(originOffsetY_)));
+        const __m128 at = _mm_cvtpd_ps(atOrigin), gx = _mm_cvtpd_ps(ddx), gy = _mm_cvtpd_ps(ddy);
+        const __m128 pairs = _mm_unpacklo_ps(at, gx);  // at0, gx0, at1, gx1
+        _mm_storel_pi(reinterpret_cast<__m64*>(&first->atOrigin), pairs);
+        _mm_store_ss(&first->ddy, gy);
+        _mm_storeh_pi(reinterpret_cast<__m64*>(&second->atOrigin), pairs);
+        _mm_store_ss(&second->ddy, _mm_shuffle_ps(gy, gy, _MM_SHUFFLE(1, 1, 1, 1)));
+    }
+#endif
+
 private:
     double dx1_, dy1_, dx2_, dy2_, inverseDeterminant_, originOffsetX_, originOffsetY_;
 };
@@ -61,8 +82,12 @@ void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v
     out->originX = static_cast<int32_t>(FloorDivide(edges.x[0] + kSubPixelScale / 2, kSubPixelScale));
     out->originY = static_cast<int32_t>(FloorDivide(edges.y[0] + kSubPixelScale / 2, kSubPixelScale));
     const PlaneSolver solver(edges, out->originX, out->originY);
+#if defined(__SSE2__)
+    solver.SolvePair(_mm_set_pd(v0.rhw, v0.z), _mm_set_pd(v1.rhw, v1.z), _mm_set_pd(v2.rhw, v2.z), &out->z, &out->rhw);
+#else
     out->z = solver.Solve(v0.z, v1.z, v2.z);
     out->rhw = solver.Solve(v0.rhw, v1.rhw, v2.rhw);
+#endif
 
     double q[3] = {1.0, 1.0, 1.0};
     if (UsableRhw(v0.rhw) && UsableRhw(v1.rhw) && UsableRhw(v2.rhw)) {
@@ -80,20 +105,38 @@ void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v
     out->constantCount = 0;
     for (unsigned slot = 0; slot < kVaryingCount; ++slot) {
         if ((layout.activeVaryings >> slot & 1u) == 0) continue;
-        const bool flat = (layout.flatVaryings >> slot & 1u) != 0;
-        for (unsigned component = 0; component < 4; ++component) {
-            const uint8_t index = static_cast<uint8_t>(slot * 4 + component);
-            if (flat) {
+        if ((layout.flatVaryings >> slot & 1u) != 0) {
+            for (unsigned component = 0; component < 4; ++component) {
                 out->constant[out->constantCount] = Component(provoking.varyings[slot], component);
-                out->constantComponent[out->constantCount++] = index;
-            } else {
-                out->perspective[out->perspectiveCount] =
-                    solver.Solve(Component(v0.varyings[slot], component) * q[0],
-                                 Component(v1.varyings[slot], component) * q[1],
-                                 Component(v2.varyings[slot], component) * q[2]);
-                out->perspectiveComponent[out->perspectiveCount++] = index;
+                out->constantComponent[out->constantCount++] = static_cast<uint8_t>(slot * 4 + component);
             }
+            continue;
         }
+#if defined(__SSE2__)
+        // Components (x, y), then (z, w), two planes at a time; the values
+        // are v * q in double, as in the scalar form below.
+        const float* c0 = &v0.varyings[slot].x;
+        const float* c1 = &v1.varyings[slot].x;
+        const float* c2 = &v2.varyings[slot].x;
+        for (unsigned component = 0; component < 4; component += 2) {
+            const __m128d a0 = _mm_mul_pd(_mm_set_pd(c0[component + 1], c0[component]), _mm_set1_pd(q[0]));
+            const __m128d a1 = _mm_mul_pd(_mm_set_pd(c1[component + 1], c1[component]), _mm_set1_pd(q[1]));
+            const __m128d a2 = _mm_mul_pd(_mm_set_pd(c2[component + 1], c2[component]), _mm_set1_pd(q[2]));
+            const unsigned at = out->perspectiveCount;
+            solver.SolvePair(a0, a1, a2, &out->perspective[at], &out->perspective[at + 1]);
+            out->perspectiveComponent[at] = static_cast<uint8_t>(slot * 4 + component);
+            out->perspectiveComponent[at + 1] = static_cast<uint8_t>(slot * 4 + component + 1);
+            out->perspectiveCount = at + 2;
+        }
+#else
+        for (unsigned component = 0; component < 4; ++component) {
+            out->perspective[out->perspectiveCount] =
+                solver.Solve(Component(v0.varyings[slot], component) * q[0],
+                             Component(v1.varyings[slot], component) * q[1],
+                             Component(v2.varyings[slot], component) * q[2]);
+            out->perspectiveComponent[out->perspectiveCount++] = static_cast<uint8_t>(slot * 4 + component);
+        }
+#endif
     }
 }
 

@@ -7,17 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 namespace soft9 {
 
 namespace {
-
-struct PreparedTriangle {
-    TriangleEdges edges;
-    TriangleInterpolants interpolants;
-    MergePrimitive merge;
-};
 
 // Which rasterization a draw's triangles take, decided once per draw.
 enum class TriangleCoverage {
@@ -46,9 +41,15 @@ void ShadeCentreQuadsMultisample(const PixelPipelineSetup& setup, const MergePri
     ShadeQuadsMultisample(setup, merge, SampleDepthSlopes{}, quads, xs, ys, coverage, samples, count);
 }
 
+// The planes and merge values of a set-up triangle.
+struct TriangleShading {
+    TriangleInterpolants interpolants;
+    MergePrimitive merge;
+};
+
 // Shades a batch of raster quads of one triangle.
 template <bool Multisample>
-void ShadeRasterQuads(const PixelPipelineSetup& setup, const PreparedTriangle& triangle, const RasterQuad* quads,
+void ShadeRasterQuads(const PixelPipelineSetup& setup, const TriangleShading& triangle, const RasterQuad* quads,
                       unsigned count) {
     QuadInterpolants interpolated[kRasterQuadBatch];
     int32_t xs[kRasterQuadBatch], ys[kRasterQuadBatch];
@@ -67,7 +68,7 @@ void ShadeRasterQuads(const PixelPipelineSetup& setup, const PreparedTriangle& t
 }
 
 // Shades a batch of per-sample quads of one triangle.
-void ShadeSampleQuads(const PixelPipelineSetup& setup, const PreparedTriangle& triangle,
+void ShadeSampleQuads(const PixelPipelineSetup& setup, const TriangleShading& triangle,
                       const SampleRasterQuad* quads, unsigned count) {
     QuadInterpolants interpolated[kSampleRasterQuadBatch];
     int32_t xs[kSampleRasterQuadBatch], ys[kSampleRasterQuadBatch];
@@ -83,174 +84,254 @@ void ShadeSampleQuads(const PixelPipelineSetup& setup, const PreparedTriangle& t
                           samples, count);
 }
 
-// Sets up one primitive's edges and planes; false when it covers nothing
-// (degenerate, culled by the fill rules, or outside the clip rectangle).
-bool PrepareTriangle(const ScreenPrimitives& primitives, const ScreenPrimitive& p, const PixelPipelineSetup& setup,
-                     bool perSample, bool readsRhw, PreparedTriangle* t) {
+// The tiles over the clip rectangle, aligned to the tile grid of the target
+// (so a tile's origin is even).
+struct TileGrid {
+    int32_t x0, y0;
+    unsigned columns, rows;
+
+    explicit TileGrid(const RasterRect& clip)
+        : x0(clip.x0 - ((clip.x0 % kRenderTileSize) + kRenderTileSize) % kRenderTileSize),
+          y0(clip.y0 - ((clip.y0 % kRenderTileSize) + kRenderTileSize) % kRenderTileSize),
+          columns(unsigned((clip.x1 - x0 + kRenderTileSize - 1) / kRenderTileSize)),
+          rows(unsigned((clip.y1 - y0 + kRenderTileSize - 1) / kRenderTileSize)) {}
+
+    unsigned Count() const { return columns * rows; }
+    RasterRect Rect(unsigned tile) const {
+        const int32_t x = x0 + int32_t(tile % columns) * kRenderTileSize;
+        const int32_t y = y0 + int32_t(tile / columns) * kRenderTileSize;
+        return RasterRect{x, y, x + kRenderTileSize, y + kRenderTileSize};
+    }
+};
+
+// A draw's triangles are set up and binned in pieces of this many, one
+// piece per task, and drawn in groups of kPiecesPerGroup pieces: every
+// piece of a group is set up (on all threads), then every tile the group
+// touches is drawn (on all threads), the tile's triangles piece by piece,
+// each piece's in submission order. So each pixel sees the draw's triangles
+// in submission order, whatever the thread count. The planes of a triangle
+// (about 1 KB) are built where its tile draws it, on the stack, instead of
+// being stored between the two passes (a triangle in several tiles builds
+// them in each, with the same result).
+constexpr size_t kTrianglePiece = kScreenTrianglePiece;
+constexpr unsigned kPiecesPerGroup = 16;
+
+// A piece's screen triangles: `count` primitives of `screen` from `first`.
+struct TriangleSlice {
+    const ScreenPrimitives* screen = nullptr;
+    size_t first = 0, count = 0;
+};
+
+// Piece `piece` of a draw, built into `storage` if it must be built.
+using TrianglePieceSource = std::function<TriangleSlice(unsigned piece, ScreenPrimitives* storage)>;
+
+struct SetUpTriangle {
+    TriangleEdges edges;
+    uint32_t primitive;  // index into the piece's screen primitives
+};
+
+// One piece, set up and binned: its triangles that may cover pixels, and
+// per tile the ones it draws there (a counting sort by tile, stable, so in
+// submission order).
+struct BinnedPiece {
+    ScreenPrimitives storage;
+    TriangleSlice slice;
+    std::vector<SetUpTriangle> triangles;
+    std::vector<uint32_t> entryTile, entryTriangle;  // (tile, triangle) in submission order
+    std::vector<uint32_t> tileStart;                 // per tile + 1: where its triangles start in `binned`
+    std::vector<uint32_t> binned;                    // indices into `triangles`, grouped by tile
+    std::vector<unsigned> busy;                      // tiles with triangles
+    uint64_t area = 0;                               // pixels of the triangles' clipped bounding boxes
+};
+
+struct TriangleDrawContext {
+    const PixelPipelineSetup& setup;
+    TriangleCoverage mode;
+    TileGrid grid;
+};
+
+// Edges, area and bins of one piece.
+void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
+    const PixelPipelineSetup& setup = context.setup;
+    const bool perSample = context.mode == TriangleCoverage::kSamples;
+    const RasterRect& clip = setup.clip;
+    const TileGrid& grid = context.grid;
+    const ScreenPrimitives& screen = *piece->slice.screen;
+    piece->triangles.clear();
+    piece->entryTile.clear();
+    piece->entryTriangle.clear();
+    piece->busy.clear();
+    piece->area = 0;
+    for (size_t n = 0; n < piece->slice.count; ++n) {
+        const uint32_t primitive = uint32_t(piece->slice.first + n);
+        const ScreenPrimitive& p = screen.primitives[primitive];
+        // Cylindrical wrapping changes texture coordinates only, not
+        // positions: the edges take the vertices as they are.
+        const ScreenVertex& v0 = screen.vertices[p.vertex[0]];
+        const ScreenVertex& v1 = screen.vertices[p.vertex[1]];
+        const ScreenVertex& v2 = screen.vertices[p.vertex[2]];
+        piece->triangles.emplace_back();
+        SetUpTriangle& triangle = piece->triangles.back();
+        TriangleEdges& edges = triangle.edges;
+        const bool accepted = perSample ? SetupTriangleEdgesForSamples(v0, v1, v2, &edges) &&
+                                              TriangleSamplesMayCoverRect(edges, clip)
+                                        : SetupTriangleEdges(v0, v1, v2, &edges) && TriangleMayCoverRect(edges, clip);
+        const RasterRect box = Intersect(edges.bounds, clip);
+        if (!accepted || box.Empty()) {
+            piece->triangles.pop_back();
+            continue;
+        }
+        triangle.primitive = primitive;
+        const uint32_t index = uint32_t(piece->triangles.size() - 1);
+        piece->area += uint64_t(box.x1 - box.x0) * uint64_t(box.y1 - box.y0);
+        const unsigned c0 = unsigned((box.x0 - grid.x0) / kRenderTileSize);
+        const unsigned c1 = unsigned((box.x1 - 1 - grid.x0) / kRenderTileSize);
+        const unsigned r0 = unsigned((box.y0 - grid.y0) / kRenderTileSize);
+        const unsigned r1 = unsigned((box.y1 - 1 - grid.y0) / kRenderTileSize);
+        for (unsigned r = r0; r <= r1; ++r) {
+            for (unsigned c = c0; c <= c1; ++c) {
+                const unsigned tile = r * grid.columns + c;
+                if (c0 != c1 || r0 != r1) {
+                    const RasterRect part = Intersect(grid.Rect(tile), clip);
+                    if (perSample ? !TriangleSamplesMayCoverRect(edges, part) : !TriangleMayCoverRect(edges, part))
+                        continue;
+                }
+                piece->entryTile.push_back(tile);
+                piece->entryTriangle.push_back(index);
+            }
+        }
+    }
+    // Counting sort by tile; entries of a tile keep their order.
+    const unsigned tiles = grid.Count();
+    std::vector<uint32_t>& start = piece->tileStart;
+    start.assign(tiles + 1, 0);
+    for (uint32_t tile : piece->entryTile) ++start[tile + 1];
+    for (unsigned tile = 0; tile < tiles; ++tile) {
+        if (start[tile + 1] != 0) piece->busy.push_back(tile);
+        start[tile + 1] += start[tile];
+    }
+    piece->binned.resize(piece->entryTile.size());
+    for (size_t e = 0; e < piece->entryTile.size(); ++e) piece->binned[start[piece->entryTile[e]]++] = piece->entryTriangle[e];
+    // Each start moved to the next tile's: shift back.
+    for (unsigned tile = tiles; tile > 0; --tile) start[tile] = start[tile - 1];
+    start[0] = 0;
+}
+
+// The planes and merge values of a set-up triangle.
+void SetUpShading(const PixelPipelineSetup& setup, const ScreenPrimitives& screen, const SetUpTriangle& triangle,
+                  bool readsRhw, TriangleShading* out) {
+    const ScreenPrimitive& p = screen.primitives[triangle.primitive];
+    const ScreenVertex* corners[3] = {&screen.vertices[p.vertex[0]], &screen.vertices[p.vertex[1]],
+                                      &screen.vertices[p.vertex[2]]};
     ScreenVertex wrapped[3];
-    const ScreenVertex* corners[3] = {&primitives.vertices[p.vertex[0]], &primitives.vertices[p.vertex[1]],
-                                      &primitives.vertices[p.vertex[2]]};
     if (setup.wrap.Any()) {
         for (unsigned i = 0; i < 3; ++i) wrapped[i] = *corners[i];
         ApplyCylindricalWrap(setup.wrap, wrapped, 3);
         for (unsigned i = 0; i < 3; ++i) corners[i] = &wrapped[i];
     }
-    const ScreenVertex& v0 = *corners[0];
-    const ScreenVertex& v1 = *corners[1];
-    const ScreenVertex& v2 = *corners[2];
-    if (perSample) {
-        if (!SetupTriangleEdgesForSamples(v0, v1, v2, &t->edges)) return false;
-        if (!TriangleSamplesMayCoverRect(t->edges, setup.clip)) return false;
-    } else {
-        if (!SetupTriangleEdges(v0, v1, v2, &t->edges)) return false;
-        if (!TriangleMayCoverRect(t->edges, setup.clip)) return false;
-    }
-    SetupTriangleInterpolants(t->edges, v0, v1, v2, primitives.vertices[p.provoking], setup.layout, &t->interpolants);
-    t->interpolants.readsRhw = readsRhw;
-    const float slope = std::max(std::fabs(t->interpolants.z.ddx), std::fabs(t->interpolants.z.ddy));
-    t->merge.depthOffset = DepthBiasOffset(setup.merger.depthStencil, slope);
-    t->merge.counterClockwise = !t->edges.clockwise;
-    return true;
+    SetupTriangleInterpolants(triangle.edges, *corners[0], *corners[1], *corners[2], screen.vertices[p.provoking],
+                              setup.layout, &out->interpolants);
+    out->interpolants.readsRhw = readsRhw;
+    const float slope = std::max(std::fabs(out->interpolants.z.ddx), std::fabs(out->interpolants.z.ddy));
+    out->merge.depthOffset = DepthBiasOffset(setup.merger.depthStencil, slope);
+    out->merge.counterClockwise = !triangle.edges.clockwise;
 }
 
-// A draw's triangles go through the tiles in chunks of this many: set up,
-// binned and rasterized one chunk after the other. A prepared triangle is
-// about 1 KB (its planes), so a chunk stays in the caches where a whole
-// draw of a million triangles would stream a gigabyte through memory. Each
-// tile still draws its triangles in submission order (chunk by chunk), so
-// the image is the same as in one pass.
-constexpr size_t kTriangleChunk = 4096;
-// Triangles per set-up task: the workers prepare a chunk's parts at once.
-constexpr size_t kPreparePart = 512;
+void DrawTriangleInTile(const TriangleDrawContext& context, const TriangleEdges& edges,
+                        const TriangleShading& shading, const RasterRect& rect) {
+    const PixelPipelineSetup& setup = context.setup;
+    switch (context.mode) {
+    case TriangleCoverage::kPixelCentres:
+        RasterizeTriangle(edges, setup.clip, rect, [&](const RasterQuad* quads, unsigned count) {
+            ShadeRasterQuads<false>(setup, shading, quads, count);
+        });
+        break;
+    case TriangleCoverage::kPixelCentresMultisample:
+        RasterizeTriangle(edges, setup.clip, rect, [&](const RasterQuad* quads, unsigned count) {
+            ShadeRasterQuads<true>(setup, shading, quads, count);
+        });
+        break;
+    case TriangleCoverage::kSamples:
+        RasterizeTriangleSamples(edges, setup.multisample.pattern, setup.clip, rect,
+                                 [&](const SampleRasterQuad* quads, unsigned count) {
+                                     ShadeSampleQuads(setup, shading, quads, count);
+                                 });
+        break;
+    }
+}
 
-// The prepared triangles of the chunk being drawn and its tile bins, kept
-// between draws on the drawing thread (so nothing is allocated per draw: a
-// UI's small draws paid more for the vectors than for their pixels).
-struct PreparedChunk {
-    std::vector<PreparedTriangle> triangles;
-    std::vector<uint8_t> accepted;  // slot i holds a triangle that may cover pixels
-    // Per tile, the chunk's triangles in submission order; every bin is
-    // empty between chunks (only the busy ones are cleared).
-    std::vector<std::vector<uint32_t>> bins;
-    std::vector<unsigned> busy;  // the tiles with triangles, in first-binned order
+// What the drawing thread keeps between draws (so nothing is allocated per
+// draw: a UI's small draws paid more for the vectors than for their pixels).
+struct TriangleGroupScratch {
+    std::vector<BinnedPiece> pieces;
+    std::vector<uint8_t> tileBusy;
+    std::vector<unsigned> busy;
 };
 
-void PrepareChunk(const ScreenPrimitives& primitives, const PixelPipelineSetup& setup, bool perSample, size_t first,
-                  size_t count, PreparedChunk* chunk) {
-    if (chunk->triangles.size() < count) {
-        chunk->triangles.resize(count);
-        chunk->accepted.resize(count);
-    }
-    const bool readsRhw = MergerReadsEyeW(setup);
-    const auto preparePart = [&](unsigned part) {
-        const size_t begin = size_t(part) * kPreparePart;
-        const size_t stop = std::min(count, begin + kPreparePart);
-        for (size_t i = begin; i < stop; ++i) {
-            chunk->accepted[i] = PrepareTriangle(primitives, primitives.primitives[first + i], setup, perSample,
-                                                 readsRhw, &chunk->triangles[i]);
-        }
-    };
-    WorkerPool::Instance().ParallelFor(unsigned((count + kPreparePart - 1) / kPreparePart), preparePart);
-}
-
-// Bins the chunk's first triangleCount slots to tiles and draws the tiles.
-void RenderTriangleChunk(const PixelPipelineSetup& setup, TriangleCoverage mode, PreparedChunk& chunk,
-                         size_t triangleCount) {
-    const bool perSample = mode == TriangleCoverage::kSamples;
-    const std::vector<PreparedTriangle>& triangles = chunk.triangles;
-    // Tiles over the clip rectangle, aligned to the tile grid of the target
-    // (so a tile's origin is even).
-    const RasterRect& clip = setup.clip;
-    const int32_t tileX0 = clip.x0 - ((clip.x0 % kRenderTileSize) + kRenderTileSize) % kRenderTileSize;
-    const int32_t tileY0 = clip.y0 - ((clip.y0 % kRenderTileSize) + kRenderTileSize) % kRenderTileSize;
-    const unsigned columns = unsigned((clip.x1 - tileX0 + kRenderTileSize - 1) / kRenderTileSize);
-    const unsigned rows = unsigned((clip.y1 - tileY0 + kRenderTileSize - 1) / kRenderTileSize);
-    const auto tileRect = [&](unsigned tile) {
-        const int32_t x = tileX0 + int32_t(tile % columns) * kRenderTileSize;
-        const int32_t y = tileY0 + int32_t(tile / columns) * kRenderTileSize;
-        return RasterRect{x, y, x + kRenderTileSize, y + kRenderTileSize};
-    };
-    // Bin: each tile's triangles in submission order.
-    std::vector<std::vector<uint32_t>>& bins = chunk.bins;
-    std::vector<unsigned>& busy = chunk.busy;
-    if (bins.size() < size_t(columns) * rows) bins.resize(size_t(columns) * rows);
-    for (uint32_t i = 0; i < triangleCount; ++i) {
-        if (!chunk.accepted[i]) continue;
-        const RasterRect area = Intersect(triangles[i].edges.bounds, clip);
-        if (area.Empty()) continue;
-        const unsigned c0 = unsigned((area.x0 - tileX0) / kRenderTileSize);
-        const unsigned c1 = unsigned((area.x1 - 1 - tileX0) / kRenderTileSize);
-        const unsigned r0 = unsigned((area.y0 - tileY0) / kRenderTileSize);
-        const unsigned r1 = unsigned((area.y1 - 1 - tileY0) / kRenderTileSize);
-        for (unsigned r = r0; r <= r1; ++r) {
-            for (unsigned c = c0; c <= c1; ++c) {
-                const unsigned tile = r * columns + c;
-                if (c0 != c1 || r0 != r1) {
-                    const RasterRect part = Intersect(tileRect(tile), clip);
-                    if (perSample ? !TriangleSamplesMayCoverRect(triangles[i].edges, part)
-                                  : !TriangleMayCoverRect(triangles[i].edges, part)) {
-                        continue;
-                    }
-                }
-                if (bins[tile].empty()) busy.push_back(tile);
-                bins[tile].push_back(i);
-            }
+// Draws pieces [firstPiece, firstPiece + count) of a draw: set-up and
+// binning on the workers, then the tiles on the workers.
+void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePieceSource& source, unsigned firstPiece,
+                         unsigned count, TriangleGroupScratch& scratch) {
+    if (scratch.pieces.size() < count) scratch.pieces.resize(count);
+    WorkerPool& pool = WorkerPool::Instance();
+    pool.ParallelFor(count, [&](unsigned k) {
+        BinnedPiece& piece = scratch.pieces[k];
+        piece.slice = source(firstPiece + k, &piece.storage);
+        SetUpAndBinPiece(context, &piece);
+    });
+    // The tiles any piece draws in, and the pixels to draw.
+    scratch.tileBusy.resize(context.grid.Count());
+    scratch.busy.clear();
+    uint64_t area = 0;
+    for (unsigned k = 0; k < count; ++k) {
+        area += scratch.pieces[k].area;
+        for (unsigned tile : scratch.pieces[k].busy) {
+            if (scratch.tileBusy[tile]) continue;
+            scratch.tileBusy[tile] = 1;
+            scratch.busy.push_back(tile);
         }
     }
+    for (unsigned tile : scratch.busy) scratch.tileBusy[tile] = 0;
+    const bool readsRhw = MergerReadsEyeW(context.setup);
     const auto drawTile = [&](unsigned index) {
-        const unsigned tile = busy[index];
-        const RasterRect rect = tileRect(tile);
-        for (uint32_t i : bins[tile]) {
-            const PreparedTriangle& triangle = triangles[i];
-            switch (mode) {
-            case TriangleCoverage::kPixelCentres:
-                RasterizeTriangle(triangle.edges, clip, rect, [&](const RasterQuad* quads, unsigned count) {
-                    ShadeRasterQuads<false>(setup, triangle, quads, count);
-                });
-                break;
-            case TriangleCoverage::kPixelCentresMultisample:
-                RasterizeTriangle(triangle.edges, clip, rect, [&](const RasterQuad* quads, unsigned count) {
-                    ShadeRasterQuads<true>(setup, triangle, quads, count);
-                });
-                break;
-            case TriangleCoverage::kSamples:
-                RasterizeTriangleSamples(triangle.edges, setup.multisample.pattern, clip, rect,
-                                         [&](const SampleRasterQuad* quads, unsigned count) {
-                                             ShadeSampleQuads(setup, triangle, quads, count);
-                                         });
-                break;
+        const unsigned tile = scratch.busy[index];
+        const RasterRect rect = context.grid.Rect(tile);
+        TriangleShading shading;
+        for (unsigned k = 0; k < count; ++k) {
+            const BinnedPiece& piece = scratch.pieces[k];
+            const uint32_t stop = piece.tileStart[tile + 1];
+            for (uint32_t e = piece.tileStart[tile]; e < stop; ++e) {
+                const SetUpTriangle& triangle = piece.triangles[piece.binned[e]];
+                SetUpShading(context.setup, *piece.slice.screen, triangle, readsRhw, &shading);
+                DrawTriangleInTile(context, triangle.edges, shading, rect);
             }
         }
     };
     // Handing tiles to the workers costs a few microseconds; small draws (a
     // UI's quads) are cheaper on the calling thread. The order inside each
     // tile is the same either way, so the image does not change.
-    uint64_t area = 0;
-    for (uint32_t i = 0; i < triangleCount; ++i) {
-        if (!chunk.accepted[i]) continue;
-        const RasterRect box = Intersect(triangles[i].edges.bounds, clip);
-        if (!box.Empty()) area += uint64_t(box.x1 - box.x0) * uint64_t(box.y1 - box.y0);
-    }
     constexpr uint64_t kParallelArea = 16384;  // pixels of bounding boxes
-    if (busy.size() == 1 || area < kParallelArea) {
-        for (unsigned index = 0; index < busy.size(); ++index) drawTile(index);
+    if (scratch.busy.size() == 1 || area < kParallelArea) {
+        for (unsigned index = 0; index < scratch.busy.size(); ++index) drawTile(index);
     } else {
-        WorkerPool::Instance().ParallelFor(unsigned(busy.size()), drawTile);
+        pool.ParallelFor(unsigned(scratch.busy.size()), drawTile);
     }
-    for (unsigned tile : busy) bins[tile].clear();
-    busy.clear();
+}
+
+void RenderTrianglePieces(unsigned pieceCount, const TrianglePieceSource& source, const PixelPipelineSetup& setup) {
+    thread_local TriangleGroupScratch scratch;
+    const TriangleDrawContext context{setup, CoverageOf(setup), TileGrid(setup.clip)};
+    for (unsigned first = 0; first < pieceCount; first += kPiecesPerGroup)
+        RenderTriangleGroup(context, source, first, std::min(kPiecesPerGroup, pieceCount - first), scratch);
 }
 
 void RenderTriangles(const ScreenPrimitives& primitives, const PixelPipelineSetup& setup) {
-    const TriangleCoverage mode = CoverageOf(setup);
-    const bool perSample = mode == TriangleCoverage::kSamples;
-    thread_local PreparedChunk chunk;
     const size_t total = primitives.primitives.size();
-    for (size_t first = 0; first < total; first += kTriangleChunk) {
-        const size_t count = std::min(kTriangleChunk, total - first);
-        PrepareChunk(primitives, setup, perSample, first, count, &chunk);
-        RenderTriangleChunk(setup, mode, chunk, count);
-    }
+    const unsigned pieces = unsigned((total + kTrianglePiece - 1) / kTrianglePiece);
+    RenderTrianglePieces(pieces, [&](unsigned piece, ScreenPrimitives*) {
+        const size_t first = size_t(piece) * kTrianglePiece;
+        return TriangleSlice{&primitives, first, std::min(kTrianglePiece, total - first)};
+    }, setup);
 }
 
 // Perspective-correct interpolation along a line: v * rhw and rhw linear in t.
@@ -342,6 +423,25 @@ void RenderLines(const ScreenPrimitives& primitives, const PixelPipelineSetup& s
 }
 
 }  // namespace
+
+void RenderScreenTrianglePieces(unsigned pieceCount, const std::function<void(unsigned, ScreenPrimitives*)>& build,
+                                const PixelPipelineSetup& setup) {
+    if (pieceCount == 0 || setup.clip.Empty()) return;
+    if (setup.fillMode == D3DFILL_POINT || setup.fillMode == D3DFILL_WIREFRAME) {
+        // Converted piece by piece, in order (lines and points are drawn by
+        // the calling thread anyway).
+        ScreenPrimitives piece;
+        for (unsigned k = 0; k < pieceCount; ++k) {
+            build(k, &piece);
+            RenderScreenPrimitives(piece, setup);
+        }
+        return;
+    }
+    RenderTrianglePieces(pieceCount, [&](unsigned k, ScreenPrimitives* storage) {
+        build(k, storage);
+        return TriangleSlice{storage, 0, storage->primitives.size()};
+    }, setup);
+}
 
 void RenderScreenPrimitives(const ScreenPrimitives& primitives, const PixelPipelineSetup& setup) {
     if (primitives.primitives.empty() || setup.clip.Empty()) return;
