@@ -308,10 +308,16 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
         }
     };
     // Handing tiles to the workers costs a few microseconds; small draws (a
-    // UI's quads) are cheaper on the calling thread. The order inside each
-    // tile is the same either way, so the image does not change.
-    constexpr uint64_t kParallelArea = 16384;  // pixels of bounding boxes
-    if (scratch.busy.size() == 1 || area < kParallelArea) {
+    // UI's quads) are cheaper on the calling thread. The work counts the
+    // pixels of the bounding boxes and, for each triangle, its set-up (about
+    // as much as 32 pixels): a group of a thousand one-pixel triangles is
+    // worth spreading too. The order inside each tile is the same either
+    // way, so the image does not change.
+    constexpr uint64_t kParallelWork = 16384;  // pixels
+    constexpr uint64_t kTriangleWork = 32;     // pixels per triangle
+    uint64_t work = area;
+    for (unsigned k = 0; k < count; ++k) work += kTriangleWork * scratch.pieces[k].triangles.size();
+    if (scratch.busy.size() == 1 || work < kParallelWork) {
         for (unsigned index = 0; index < scratch.busy.size(); ++index) drawTile(index);
     } else {
         pool.ParallelFor(unsigned(scratch.busy.size()), drawTile);
