@@ -206,13 +206,20 @@ void Device::RunDraw(const DrawRequest& request) {
             // the workers, as they are set up and binned
             // (RenderScreenTrianglePieces): the same triangles in the same
             // order as the serial build below gives.
+            // With solid fill every processed vertex is mapped to the
+            // screen once, on the workers, and the pieces name those
+            // vertices instead of copying them.
+            const bool solid = pixels->fillMode != D3DFILL_POINT && pixels->fillMode != D3DFILL_WIREFRAME;
+            if (solid && drawn.size() > kScreenTrianglePiece)
+                PrepareSharedScreenVertices(vertices.processed.data(), vertices.processed.size(), settings,
+                                            &screenCache);
             const size_t pieces = (drawn.size() + kScreenTrianglePiece - 1) / kScreenTrianglePiece;
             RenderScreenTrianglePieces(unsigned(pieces), [&](unsigned piece, ScreenPrimitives* out) {
                 const size_t first = size_t(piece) * kScreenTrianglePiece;
                 BuildScreenTrianglePiece(vertices.processed.data(), vertices.order.data(), drawn.data() + first,
                                          std::min(kScreenTrianglePiece, drawn.size() - first), settings, screenCache,
                                          out);
-            }, *pixels);
+            }, screenCache.shared.get(), *pixels);
             continue;
         }
         for (size_t first = 0; first == 0 || first < drawn.size(); first += partSize) {  // once when empty

@@ -104,6 +104,21 @@ bool IsCulled(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& 
     return false;
 }
 
+// A corner of a triangle that is not clipped, on the screen: false when it
+// has no screen position (w <= 0 with clipping off, or not finite), which
+// drops the triangle.
+bool MapUnclippedToScreen(const ProcessedVertex& vertex, const GeometrySettings& settings,
+                          const ViewportMapping& mapping, ScreenVertex* screen) {
+    if (settings.pretransformed) {
+        CopyScreen(vertex, screen);
+        return true;
+    }
+    // D3DRS_CLIPPING FALSE: nothing is clipped, but a vertex with w <= 0 has
+    // no screen position.
+    if (!settings.clipping && !(vertex.position.w > 0.0f)) return false;
+    return ToScreen(vertex, mapping, screen);
+}
+
 // The corner (0..cornerCount-1) the assembler named as provoking.
 int ProvokingCorner(const AssembledPrimitive& primitive, unsigned cornerCount) {
     for (unsigned corner = 0; corner < cornerCount; ++corner) {
@@ -183,6 +198,13 @@ public:
           planes_(settings, mapping_), out_(out), clipCodes_(codes.clipCodes.data()),
           outside_(codes.outside.data()), sharing_(sharing) {}
 
+    // Unclipped triangles name these screen vertices of the processed
+    // vertices (PrepareSharedScreenVertices) instead of making their own.
+    void UseSharedVertices(const ScreenVertex* shared, const uint8_t* valid) {
+        shared_ = shared;
+        sharedValid_ = valid;
+    }
+
     void Point(const AssembledPrimitive& primitive) {
         const ProcessedVertex& vertex = Corner(primitive, 0);
         ScreenVertex screen;
@@ -252,6 +274,16 @@ public:
             }
             // Trivial accept: inside near, far and the guard band.
         }
+        if (shared_) {
+            for (uint32_t vertex : processed) {
+                if (!sharedValid_[vertex]) return;
+            }
+            if (IsCulled(shared_[processed[0]], shared_[processed[1]], shared_[processed[2]], settings_.cullMode)) return;
+            const uint32_t index[3] = {kSharedScreenVertex + processed[0], kSharedScreenVertex + processed[1],
+                                       kSharedScreenVertex + processed[2]};
+            out_->primitives.push_back({{index[0], index[1], index[2]}, index[provoking]});
+            return;
+        }
         // Each corner maps to the screen on its own, so a corner another
         // triangle already put in the output is taken from there.
         ScreenVertex computed[3];
@@ -287,18 +319,8 @@ private:
         sharing_.inOutput->push_back(processed);
     }
 
-    // A corner of a triangle that is not clipped, on the screen: false when
-    // it has no screen position (w <= 0 with clipping off, or not finite),
-    // which drops the triangle.
     bool MapToScreen(const ProcessedVertex& vertex, ScreenVertex* screen) const {
-        if (settings_.pretransformed) {
-            CopyScreen(vertex, screen);
-            return true;
-        }
-        // D3DRS_CLIPPING FALSE: nothing is clipped, but a vertex with
-        // w <= 0 has no screen position.
-        if (!settings_.clipping && !(vertex.position.w > 0.0f)) return false;
-        return ToScreen(vertex, mapping_, screen);
+        return MapUnclippedToScreen(vertex, settings_, mapping_, screen);
     }
 
     // A triangle that crosses a clip plane: clipped to a polygon whose
@@ -371,6 +393,8 @@ private:
     const DWORD* clipCodes_;
     const uint32_t* outside_;
     VertexSharing sharing_;
+    const ScreenVertex* shared_ = nullptr;
+    const uint8_t* sharedValid_ = nullptr;
 };
 
 }  // namespace
@@ -392,6 +416,25 @@ void PrepareScreenVertexCodes(const ProcessedVertex* vertices, size_t vertexCoun
         }
     };
     WorkerPool::Instance().ParallelFor(unsigned((vertexCount + kCodesPerTask - 1) / kCodesPerTask), codeRange);
+}
+
+void PrepareSharedScreenVertices(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
+                                 ScreenVertexCache* cache) {
+    if (cache->sharedCount == vertexCount && cache->shared) return;
+    if (cache->sharedCapacity < vertexCount) {
+        cache->shared.reset(new ScreenVertex[vertexCount]);
+        cache->sharedValid.reset(new uint8_t[vertexCount]);
+        cache->sharedCapacity = vertexCount;
+    }
+    cache->sharedCount = vertexCount;
+    const ViewportMapping mapping(settings.viewport);
+    ScreenVertex* shared = cache->shared.get();
+    uint8_t* valid = cache->sharedValid.get();
+    const auto mapRange = [&](unsigned task) {
+        const size_t first = size_t(task) * kCodesPerTask, stop = std::min(vertexCount, first + kCodesPerTask);
+        for (size_t i = first; i < stop; ++i) valid[i] = MapUnclippedToScreen(vertices[i], settings, mapping, &shared[i]);
+    };
+    WorkerPool::Instance().ParallelFor(unsigned((vertexCount + kCodesPerTask - 1) / kCodesPerTask), mapRange);
 }
 
 namespace {
@@ -452,6 +495,12 @@ void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* o
             highest = std::max(highest, processed);
         }
     }
+    ScreenPrimitiveBuilder builder(vertices, order, settings, codes, VertexSharing{}, out);
+    if (codes.shared && codes.sharedCount > highest) {
+        builder.UseSharedVertices(codes.shared.get(), codes.sharedValid.get());
+        for (size_t i = 0; i < primitiveCount; ++i) builder.Triangle(primitives[i]);
+        return;
+    }
     VertexSharing sharing;
     if (primitiveCount > 0 && highest - lowest < kMaxSharedSpan) {
         const size_t span = size_t(highest - lowest) + 1;
@@ -459,8 +508,8 @@ void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* o
         inOutput.clear();
         sharing = VertexSharing{screenIndex.data(), lowest, &inOutput};
     }
-    ScreenPrimitiveBuilder builder(vertices, order, settings, codes, sharing, out);
-    for (size_t i = 0; i < primitiveCount; ++i) builder.Triangle(primitives[i]);
+    ScreenPrimitiveBuilder pieceBuilder(vertices, order, settings, codes, sharing, out);
+    for (size_t i = 0; i < primitiveCount; ++i) pieceBuilder.Triangle(primitives[i]);
     if (sharing.screenIndex) {
         for (uint32_t processed : inOutput) screenIndex[processed - lowest] = ScreenVertexCache::kNone;
     }

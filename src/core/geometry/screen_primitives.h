@@ -30,6 +30,7 @@
 #include <d3d9.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace soft9 {
@@ -83,13 +84,35 @@ struct ScreenVertexCache {
     std::vector<uint32_t> outside;        // its clip-plane bits (screen_primitives.cpp)
     std::vector<uint32_t> screenIndex;    // its vertex in the current output, or kNone
     std::vector<uint32_t> inOutput;       // the processed vertices whose screenIndex is set
+    // PrepareSharedScreenVertices: per processed vertex its ScreenVertex, as
+    // an unclipped triangle maps it, and whether it has one (a finite
+    // position; w > 0 with clipping off). Default-initialized storage: the
+    // workers that fill it are the first to touch its pages.
+    std::unique_ptr<ScreenVertex[]> shared;
+    std::unique_ptr<uint8_t[]> sharedValid;
+    size_t sharedCapacity = 0, sharedCount = 0;
     void Reset() {
         clipCodes.clear();
         outside.clear();
         screenIndex.clear();
         inOutput.clear();
+        sharedCount = 0;
     }
 };
+
+// BuildScreenTrianglePiece's vertex indices from this one on name the
+// cache's shared screen vertices (index - kSharedScreenVertex is the
+// processed vertex); those below it name the piece's own vertices.
+constexpr uint32_t kSharedScreenVertex = 0x80000000u;
+
+// Fills the cache's shared screen vertices for the `vertexCount` processed
+// vertices, on the workers for a large draw. Pieces built afterwards
+// (BuildScreenTrianglePiece) name them instead of copying them, so each
+// processed vertex is mapped to the screen once per draw. Not for
+// primitives that go on to ApplyFillMode or a draw observer, which read
+// ScreenPrimitives::vertices only.
+void PrepareSharedScreenVertices(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
+                                 ScreenVertexCache* cache);
 
 // Fills the cache's clipCodes and outside for the `vertexCount` processed
 // vertices, unless they are there already (nothing for pre-transformed
@@ -113,10 +136,12 @@ void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, 
 
 // Triangles only, for building one draw's triangles in pieces on several
 // threads at once: `codes` holds the clip codes of PrepareScreenVertexCodes
-// and is only read (its screenIndex is not used), and the triangles of the
-// piece share screen vertices among themselves only. The piece's screen
-// triangles are the ones BuildScreenPrimitives makes from the same
-// primitives, in the same order, with the same vertex values.
+// and is only read (its screenIndex is not used). Unclipped triangles name
+// the shared screen vertices when PrepareSharedScreenVertices made them
+// (indices from kSharedScreenVertex on), and otherwise share screen
+// vertices among the piece's triangles only. The piece's screen triangles
+// are the ones BuildScreenPrimitives makes from the same primitives, in the
+// same order, with the same vertex values.
 void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* order,
                               const AssembledPrimitive* primitives, size_t primitiveCount,
                               const GeometrySettings& settings, const ScreenVertexCache& codes, ScreenPrimitives* out);

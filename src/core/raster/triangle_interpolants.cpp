@@ -1,5 +1,6 @@
 #include "core/raster/triangle_interpolants.h"
 
+#include <algorithm>
 #include <cmath>
 
 #if defined(__SSE2__)
@@ -89,22 +90,26 @@ void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v
     out->rhw = solver.Solve(v0.rhw, v1.rhw, v2.rhw);
 #endif
 
+    // The rhw are positive and finite, the q in (0, 1] (or +0 where a
+    // quotient underflows), 1 otherwise: no NaN and no -0, where a plain
+    // comparison picks what fmax and fmin pick (without their calls).
     double q[3] = {1.0, 1.0, 1.0};
     if (UsableRhw(v0.rhw) && UsableRhw(v1.rhw) && UsableRhw(v2.rhw)) {
-        const double largest = std::fmax(std::fmax(v0.rhw, v1.rhw), v2.rhw);
+        const double largest = std::max(std::max<double>(v0.rhw, v1.rhw), double(v2.rhw));
         q[0] = v0.rhw / largest;
         q[1] = v1.rhw / largest;
         q[2] = v2.rhw / largest;
     }
     out->weight = solver.Solve(q[0], q[1], q[2]);
-    out->minimumWeight = static_cast<float>(0.5 * std::fmin(std::fmin(q[0], q[1]), q[2]));
+    out->minimumWeight = static_cast<float>(0.5 * std::min(std::min(q[0], q[1]), q[2]));
     out->unitWeight = out->weight.atOrigin == 1.0f && out->weight.ddx == 0.0f && out->weight.ddy == 0.0f &&
                       out->minimumWeight < 1.0f;
 
     out->perspectiveCount = 0;
     out->constantCount = 0;
-    for (unsigned slot = 0; slot < kVaryingCount; ++slot) {
-        if ((layout.activeVaryings >> slot & 1u) == 0) continue;
+    // The active slots in increasing order, one set bit at a time.
+    for (uint32_t slots = layout.activeVaryings & ((1u << kVaryingCount) - 1); slots != 0; slots &= slots - 1) {
+        const unsigned slot = static_cast<unsigned>(__builtin_ctz(slots));
         if ((layout.flatVaryings >> slot & 1u) != 0) {
             for (unsigned component = 0; component < 4; ++component) {
                 out->constant[out->constantCount] = Component(provoking.varyings[slot], component);

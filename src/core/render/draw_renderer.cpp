@@ -116,10 +116,16 @@ struct TileGrid {
 constexpr size_t kTrianglePiece = kScreenTrianglePiece;
 constexpr unsigned kPiecesPerGroup = 16;
 
-// A piece's screen triangles: `count` primitives of `screen` from `first`.
+// A piece's screen triangles: `count` primitives of `screen` from `first`,
+// whose vertex indices from kSharedScreenVertex on name `shared` vertices.
 struct TriangleSlice {
     const ScreenPrimitives* screen = nullptr;
     size_t first = 0, count = 0;
+    const ScreenVertex* shared = nullptr;
+
+    const ScreenVertex& Vertex(uint32_t index) const {
+        return index >= kSharedScreenVertex ? shared[index - kSharedScreenVertex] : screen->vertices[index];
+    }
 };
 
 // Piece `piece` of a draw, built into `storage` if it must be built.
@@ -167,9 +173,9 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
         const ScreenPrimitive& p = screen.primitives[primitive];
         // Cylindrical wrapping changes texture coordinates only, not
         // positions: the edges take the vertices as they are.
-        const ScreenVertex& v0 = screen.vertices[p.vertex[0]];
-        const ScreenVertex& v1 = screen.vertices[p.vertex[1]];
-        const ScreenVertex& v2 = screen.vertices[p.vertex[2]];
+        const ScreenVertex& v0 = piece->slice.Vertex(p.vertex[0]);
+        const ScreenVertex& v1 = piece->slice.Vertex(p.vertex[1]);
+        const ScreenVertex& v2 = piece->slice.Vertex(p.vertex[2]);
         piece->triangles.emplace_back();
         SetUpTriangle& triangle = piece->triangles.back();
         TriangleEdges& edges = triangle.edges;
@@ -218,18 +224,18 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
 }
 
 // The planes and merge values of a set-up triangle.
-void SetUpShading(const PixelPipelineSetup& setup, const ScreenPrimitives& screen, const SetUpTriangle& triangle,
+void SetUpShading(const PixelPipelineSetup& setup, const TriangleSlice& slice, const SetUpTriangle& triangle,
                   bool readsRhw, TriangleShading* out) {
-    const ScreenPrimitive& p = screen.primitives[triangle.primitive];
-    const ScreenVertex* corners[3] = {&screen.vertices[p.vertex[0]], &screen.vertices[p.vertex[1]],
-                                      &screen.vertices[p.vertex[2]]};
+    const ScreenPrimitive& p = slice.screen->primitives[triangle.primitive];
+    const ScreenVertex* corners[3] = {&slice.Vertex(p.vertex[0]), &slice.Vertex(p.vertex[1]),
+                                      &slice.Vertex(p.vertex[2])};
     ScreenVertex wrapped[3];
     if (setup.wrap.Any()) {
         for (unsigned i = 0; i < 3; ++i) wrapped[i] = *corners[i];
         ApplyCylindricalWrap(setup.wrap, wrapped, 3);
         for (unsigned i = 0; i < 3; ++i) corners[i] = &wrapped[i];
     }
-    SetupTriangleInterpolants(triangle.edges, *corners[0], *corners[1], *corners[2], screen.vertices[p.provoking],
+    SetupTriangleInterpolants(triangle.edges, *corners[0], *corners[1], *corners[2], slice.Vertex(p.provoking),
                               setup.layout, &out->interpolants);
     out->interpolants.readsRhw = readsRhw;
     const float slope = std::max(std::fabs(out->interpolants.z.ddx), std::fabs(out->interpolants.z.ddy));
@@ -302,7 +308,7 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
             const uint32_t stop = piece.tileStart[tile + 1];
             for (uint32_t e = piece.tileStart[tile]; e < stop; ++e) {
                 const SetUpTriangle& triangle = piece.triangles[piece.binned[e]];
-                SetUpShading(context.setup, *piece.slice.screen, triangle, readsRhw, &shading);
+                SetUpShading(context.setup, piece.slice, triangle, readsRhw, &shading);
                 DrawTriangleInTile(context, triangle.edges, shading, rect);
             }
         }
@@ -431,11 +437,12 @@ void RenderLines(const ScreenPrimitives& primitives, const PixelPipelineSetup& s
 }  // namespace
 
 void RenderScreenTrianglePieces(unsigned pieceCount, const std::function<void(unsigned, ScreenPrimitives*)>& build,
-                                const PixelPipelineSetup& setup) {
+                                const ScreenVertex* shared, const PixelPipelineSetup& setup) {
     if (pieceCount == 0 || setup.clip.Empty()) return;
     if (setup.fillMode == D3DFILL_POINT || setup.fillMode == D3DFILL_WIREFRAME) {
         // Converted piece by piece, in order (lines and points are drawn by
-        // the calling thread anyway).
+        // the calling thread anyway). The pieces must not name shared
+        // vertices here: ApplyFillMode reads their own only.
         ScreenPrimitives piece;
         for (unsigned k = 0; k < pieceCount; ++k) {
             build(k, &piece);
@@ -445,7 +452,7 @@ void RenderScreenTrianglePieces(unsigned pieceCount, const std::function<void(un
     }
     RenderTrianglePieces(pieceCount, [&](unsigned k, ScreenPrimitives* storage) {
         build(k, storage);
-        return TriangleSlice{storage, 0, storage->primitives.size()};
+        return TriangleSlice{storage, 0, storage->primitives.size(), shared};
     }, setup);
 }
 

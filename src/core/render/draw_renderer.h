@@ -33,7 +33,10 @@ constexpr size_t kScreenTrianglePiece = 512;
 // `piece` (pieces 0 .. pieceCount - 1 in submission order), called once per
 // piece, on any thread, several at once. The image is the one
 // RenderScreenPrimitives gives for all the pieces' triangles in order.
+// Vertex indices from kSharedScreenVertex on name `shared` vertices
+// (BuildScreenTrianglePiece); not with point or wireframe fill, whose
+// conversion reads the pieces' own vertices only.
 void RenderScreenTrianglePieces(unsigned pieceCount, const std::function<void(unsigned, ScreenPrimitives*)>& build,
-                                const PixelPipelineSetup& setup);
+                                const ScreenVertex* shared, const PixelPipelineSetup& setup);
 
 }  // namespace soft9
