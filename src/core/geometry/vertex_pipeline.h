@@ -10,6 +10,9 @@
 #include "core/geometry/vertex_fetch.h"
 
 #include <cstdint>
+#include <memory>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace soft9 {
@@ -36,8 +39,31 @@ struct VertexSource {
     const ShaderVertexSetup* shader = nullptr;
 };
 
+// An allocator whose resize leaves new elements default-initialized: for
+// trivial types, not zeroed. A draw's processed vertices are all written by
+// the workers that process them, so zeroing them first on the calling
+// thread (100 MB for a 500,000-vertex draw) was wasted, serial work.
+template <typename T>
+struct DefaultInitAllocator : std::allocator<T> {
+    template <typename U>
+    struct rebind {
+        using other = DefaultInitAllocator<U>;
+    };
+    DefaultInitAllocator() = default;
+    template <typename U>
+    DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+    template <typename U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+
 struct DrawVertices {
-    std::vector<ProcessedVertex> processed;  // each distinct vertex once
+    std::vector<ProcessedVertex, DefaultInitAllocator<ProcessedVertex>> processed;  // each distinct vertex once
     // Per processed vertex: every element it reads lies inside its stream.
     // A vertex that is not (an index past the buffer) was read as zeros and
     // takes no part in a primitive.

@@ -142,7 +142,10 @@ struct SetUpTriangle {
 struct BinnedPiece {
     ScreenPrimitives storage;
     TriangleSlice slice;
+    // The first triangleCount entries; the vector only grows (emplacing
+    // each triangle zeroed its 300 bytes first).
     std::vector<SetUpTriangle> triangles;
+    size_t triangleCount = 0;
     std::vector<uint32_t> entryTile, entryTriangle;  // (tile, triangle) in submission order
     std::vector<uint32_t> tileStart;                 // per tile + 1: where its triangles start in `binned`
     std::vector<uint32_t> binned;                    // indices into `triangles`, grouped by tile
@@ -154,6 +157,8 @@ struct TriangleDrawContext {
     const PixelPipelineSetup& setup;
     TriangleCoverage mode;
     TileGrid grid;
+    bool wrap;      // setup.wrap.Any()
+    bool readsRhw;  // MergerReadsEyeW(setup)
 };
 
 // Edges, area and bins of one piece.
@@ -163,7 +168,8 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
     const RasterRect& clip = setup.clip;
     const TileGrid& grid = context.grid;
     const ScreenPrimitives& screen = *piece->slice.screen;
-    piece->triangles.clear();
+    if (piece->triangles.size() < piece->slice.count) piece->triangles.resize(piece->slice.count);
+    piece->triangleCount = 0;
     piece->entryTile.clear();
     piece->entryTriangle.clear();
     piece->busy.clear();
@@ -176,19 +182,15 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
         const ScreenVertex& v0 = piece->slice.Vertex(p.vertex[0]);
         const ScreenVertex& v1 = piece->slice.Vertex(p.vertex[1]);
         const ScreenVertex& v2 = piece->slice.Vertex(p.vertex[2]);
-        piece->triangles.emplace_back();
-        SetUpTriangle& triangle = piece->triangles.back();
+        SetUpTriangle& triangle = piece->triangles[piece->triangleCount];
         TriangleEdges& edges = triangle.edges;
         const bool accepted = perSample ? SetupTriangleEdgesForSamples(v0, v1, v2, &edges) &&
                                               TriangleSamplesMayCoverRect(edges, clip)
                                         : SetupTriangleEdges(v0, v1, v2, &edges) && TriangleMayCoverRect(edges, clip);
         const RasterRect box = Intersect(edges.bounds, clip);
-        if (!accepted || box.Empty()) {
-            piece->triangles.pop_back();
-            continue;
-        }
+        if (!accepted || box.Empty()) continue;
         triangle.primitive = primitive;
-        const uint32_t index = uint32_t(piece->triangles.size() - 1);
+        const uint32_t index = uint32_t(piece->triangleCount++);
         piece->area += uint64_t(box.x1 - box.x0) * uint64_t(box.y1 - box.y0);
         const unsigned c0 = unsigned((box.x0 - grid.x0) / kRenderTileSize);
         const unsigned c1 = unsigned((box.x1 - 1 - grid.x0) / kRenderTileSize);
@@ -224,20 +226,21 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
 }
 
 // The planes and merge values of a set-up triangle.
-void SetUpShading(const PixelPipelineSetup& setup, const TriangleSlice& slice, const SetUpTriangle& triangle,
-                  bool readsRhw, TriangleShading* out) {
+void SetUpShading(const TriangleDrawContext& context, const TriangleSlice& slice, const SetUpTriangle& triangle,
+                  TriangleShading* out) {
+    const PixelPipelineSetup& setup = context.setup;
     const ScreenPrimitive& p = slice.screen->primitives[triangle.primitive];
     const ScreenVertex* corners[3] = {&slice.Vertex(p.vertex[0]), &slice.Vertex(p.vertex[1]),
                                       &slice.Vertex(p.vertex[2])};
     ScreenVertex wrapped[3];
-    if (setup.wrap.Any()) {
+    if (context.wrap) {
         for (unsigned i = 0; i < 3; ++i) wrapped[i] = *corners[i];
         ApplyCylindricalWrap(setup.wrap, wrapped, 3);
         for (unsigned i = 0; i < 3; ++i) corners[i] = &wrapped[i];
     }
     SetupTriangleInterpolants(triangle.edges, *corners[0], *corners[1], *corners[2], slice.Vertex(p.provoking),
                               setup.layout, &out->interpolants);
-    out->interpolants.readsRhw = readsRhw;
+    out->interpolants.readsRhw = context.readsRhw;
     const float slope = std::max(std::fabs(out->interpolants.z.ddx), std::fabs(out->interpolants.z.ddy));
     out->merge.depthOffset = DepthBiasOffset(setup.merger.depthStencil, slope);
     out->merge.counterClockwise = !triangle.edges.clockwise;
@@ -298,7 +301,6 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
         }
     }
     for (unsigned tile : scratch.busy) scratch.tileBusy[tile] = 0;
-    const bool readsRhw = MergerReadsEyeW(context.setup);
     const auto drawTile = [&](unsigned index) {
         const unsigned tile = scratch.busy[index];
         const RasterRect rect = context.grid.Rect(tile);
@@ -308,7 +310,7 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
             const uint32_t stop = piece.tileStart[tile + 1];
             for (uint32_t e = piece.tileStart[tile]; e < stop; ++e) {
                 const SetUpTriangle& triangle = piece.triangles[piece.binned[e]];
-                SetUpShading(context.setup, piece.slice, triangle, readsRhw, &shading);
+                SetUpShading(context, piece.slice, triangle, &shading);
                 DrawTriangleInTile(context, triangle.edges, shading, rect);
             }
         }
@@ -322,7 +324,7 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
     constexpr uint64_t kParallelWork = 16384;  // pixels
     constexpr uint64_t kTriangleWork = 32;     // pixels per triangle
     uint64_t work = area;
-    for (unsigned k = 0; k < count; ++k) work += kTriangleWork * scratch.pieces[k].triangles.size();
+    for (unsigned k = 0; k < count; ++k) work += kTriangleWork * scratch.pieces[k].triangleCount;
     if (scratch.busy.size() == 1 || work < kParallelWork) {
         for (unsigned index = 0; index < scratch.busy.size(); ++index) drawTile(index);
     } else {
@@ -332,7 +334,8 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
 
 void RenderTrianglePieces(unsigned pieceCount, const TrianglePieceSource& source, const PixelPipelineSetup& setup) {
     thread_local TriangleGroupScratch scratch;
-    const TriangleDrawContext context{setup, CoverageOf(setup), TileGrid(setup.clip)};
+    const TriangleDrawContext context{setup, CoverageOf(setup), TileGrid(setup.clip), setup.wrap.Any(),
+                                      MergerReadsEyeW(setup)};
     for (unsigned first = 0; first < pieceCount; first += kPiecesPerGroup)
         RenderTriangleGroup(context, source, first, std::min(kPiecesPerGroup, pieceCount - first), scratch);
 }
