@@ -139,8 +139,8 @@ public:
     // outside).
     uint32_t OutsideMask(const Vec4& position) const {
         uint32_t mask = 0;
-        for (unsigned plane = 0; plane < kMaxClipPlanes; ++plane) {
-            if ((activePlanes_ & (1u << plane)) == 0) continue;
+        for (uint32_t active = activePlanes_; active != 0; active &= active - 1) {
+            const unsigned plane = static_cast<unsigned>(__builtin_ctz(active));
             if (!(PlaneDistance(planes_[plane], position) >= 0.0f)) mask |= 1u << plane;
         }
         return mask;

@@ -74,13 +74,12 @@ bool SetupEdgesAndBounds(const ScreenVertex& v0, const ScreenVertex& v1, const S
     out->clockwise = area2 > 0;
     // The edges in the order that puts the interior on the E > 0 side: the
     // given order for a clockwise triangle, reversed otherwise.
-    static constexpr unsigned kClockwiseOrder[3] = {0, 1, 2};
-    static constexpr unsigned kCounterclockwiseOrder[3] = {0, 2, 1};
-    const unsigned* order = out->clockwise ? kClockwiseOrder : kCounterclockwiseOrder;
-    for (unsigned i = 0; i < 3; ++i) {
-        const unsigned from = order[i], to = order[(i + 1) % 3];
-        out->edge[i] = MakeEdge(x[from], y[from], x[to], y[to]);
-    }
+    // Edge i runs from vertex from[i] to vertex to[i].
+    static constexpr unsigned kClockwiseFrom[3] = {0, 1, 2}, kClockwiseTo[3] = {1, 2, 0};
+    static constexpr unsigned kCounterclockwiseFrom[3] = {0, 2, 1}, kCounterclockwiseTo[3] = {2, 1, 0};
+    const unsigned* from = out->clockwise ? kClockwiseFrom : kCounterclockwiseFrom;
+    const unsigned* to = out->clockwise ? kClockwiseTo : kCounterclockwiseTo;
+    for (unsigned i = 0; i < 3; ++i) out->edge[i] = MakeEdge(x[from[i]], y[from[i]], x[to[i]], y[to[i]]);
     const int64_t minX = std::min({x[0], x[1], x[2]}), maxX = std::max({x[0], x[1], x[2]});
     const int64_t minY = std::min({y[0], y[1], y[2]}), maxY = std::max({y[0], y[1], y[2]});
     const int64_t spread = std::max(maxX - minX, maxY - minY);
