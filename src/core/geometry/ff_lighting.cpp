@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
 namespace soft9 {
 
 namespace {
@@ -19,8 +23,20 @@ Vec4 Modulate(Vec4 a, Vec4 b) { return {a.x * b.x, a.y * b.y, a.z * b.z, a.w * b
 // infinite attenuation (all three Attenuation* zero) multiplied by a zero
 // color gives NaN, and it must not reach the rasterizer (spec partC C.35,
 // [INTERPRET] on a zero denominator: +inf saturates to 1, NaN to 0).
+#if defined(__SSE2__)
+// MAXPS(v, 0) is v > 0 ? v : 0 and MINPS(t, 1) is t < 1 ? t : 1, lane by
+// lane: the scalar Saturate's two selects (NaN -> 0, -0 -> +0), without
+// its branches.
+Vec4 Saturate(Vec4 c) {
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(&c.x), _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    Vec4 out;
+    _mm_storeu_ps(&out.x, clamped);
+    return out;
+}
+#else
 float Saturate(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 Vec4 Saturate(Vec4 c) { return {Saturate(c.x), Saturate(c.y), Saturate(c.z), Saturate(c.w)}; }
+#endif
 
 // The color a *MATERIALSOURCE state selects (spec partC R-C.25, C.30.3,
 // C.31.3, C.32.3, C.33.2): the vertex's first or second color when the

@@ -25,6 +25,7 @@ struct FetchContext {
     const InputLayout* layout = nullptr;
     VertexStreamView views[kVertexStreams];
     bool instanceData[kVertexStreams] = {};
+    bool anyInstanceData = false;
     uint32_t instanceElement[kVertexStreams] = {};
 
     explicit FetchContext(const VertexSource& source) : layout(source.layout) {
@@ -32,6 +33,7 @@ struct FetchContext {
             const VertexStreamInput& input = source.streams[stream];
             views[stream] = input.view;
             instanceData[stream] = input.instanceData;
+            anyInstanceData = anyInstanceData || input.instanceData;
             if (input.instanceData) instanceElement[stream] = source.instance / std::max<uint32_t>(input.divider, 1);
         }
     }
@@ -43,8 +45,12 @@ struct FetchContext {
 bool FetchOne(const FetchContext& context, int64_t vertexIndex, Vec4* slots, unsigned slotCount) {
     uint32_t elementIndex[kVertexStreams];
     const uint32_t vertex = ToFetchIndex(vertexIndex);
-    for (unsigned stream = 0; stream < kVertexStreams; ++stream)
-        elementIndex[stream] = context.instanceData[stream] ? context.instanceElement[stream] : vertex;
+    if (context.anyInstanceData) {
+        for (unsigned stream = 0; stream < kVertexStreams; ++stream)
+            elementIndex[stream] = context.instanceData[stream] ? context.instanceElement[stream] : vertex;
+    } else {
+        std::fill_n(elementIndex, kVertexStreams, vertex);  // a few vector stores, no selects
+    }
     for (unsigned i = 0; i < slotCount; ++i) slots[i] = {0.0f, 0.0f, 0.0f, 1.0f};
     const bool whole = FetchVertex(*context.layout, context.views, elementIndex, slots);
     return vertex != kOutOfRangeIndex && whole;
