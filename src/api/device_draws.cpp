@@ -71,8 +71,11 @@ std::vector<int64_t> IndexedVertices(const uint8_t* indices, size_t available, b
 
 // What a draw works in, kept per thread and reused by the next draw on it
 // (a draw never runs inside another on the same thread), so that a small
-// draw allocates next to nothing. A large draw's storage is given back
-// after it rather than held for good.
+// draw allocates next to nothing. A large draw's storage is kept while the
+// draws use a good part of it (the same large mesh drawn frame after frame:
+// faulting its 200 MB in again every frame cost more CPU time than setting
+// up its triangles, bench geometry_lit) and given back after a draw that
+// uses less than a quarter of it.
 struct DrawScratch {
     std::vector<AssembledPrimitive> primitives, drawn;
     DrawVertices vertices;
@@ -84,6 +87,10 @@ struct DrawScratch {
         if (vertices.processed.capacity() <= kKeptVertices && primitives.capacity() <= kKeptVertices &&
             screen.vertices.capacity() <= 3 * kKeptVertices)
             return;
+        const bool wellUsed = vertices.processed.size() * 4 >= vertices.processed.capacity() &&
+                              primitives.size() * 4 >= primitives.capacity() &&
+                              screen.vertices.size() * 4 >= screen.vertices.capacity();
+        if (wellUsed) return;
         *this = DrawScratch{};
     }
 };
@@ -199,8 +206,8 @@ void Device::RunDraw(const DrawRequest& request) {
         if (primitiveClass == PrimitiveClass::kTriangle)
             PrepareScreenVertexCodes(vertices.processed.data(), vertices.processed.size(), settings, &screenCache);
         if (!setup.pretransformed)
-            AccumulateClipStatus(vertices, settings, screenCache.clipCodes, &fixedFunction_.clipStatus.ClipUnion,
-                                 &fixedFunction_.clipStatus.ClipIntersection);
+            AccumulateClipStatus(vertices, settings, screenCache.clipCodes.data(), screenCache.clipCodes.size(),
+                                 &fixedFunction_.clipStatus.ClipUnion, &fixedFunction_.clipStatus.ClipIntersection);
         if (pixels && !drawObserver_ && primitiveClass == PrimitiveClass::kTriangle) {
             // Triangles are built into screen primitives piece by piece on
             // the workers, as they are set up and binned
@@ -219,7 +226,7 @@ void Device::RunDraw(const DrawRequest& request) {
                 BuildScreenTrianglePiece(vertices.processed.data(), vertices.order.data(), drawn.data() + first,
                                          std::min(kScreenTrianglePiece, drawn.size() - first), settings, screenCache,
                                          out);
-            }, screenCache.shared.get(), *pixels);
+            }, screenCache.shared.data(), *pixels);
             continue;
         }
         for (size_t first = 0; first == 0 || first < drawn.size(); first += partSize) {  // once when empty

@@ -420,16 +420,12 @@ void PrepareScreenVertexCodes(const ProcessedVertex* vertices, size_t vertexCoun
 
 void PrepareSharedScreenVertices(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
                                  ScreenVertexCache* cache) {
-    if (cache->sharedCount == vertexCount && cache->shared) return;
-    if (cache->sharedCapacity < vertexCount) {
-        cache->shared.reset(new ScreenVertex[vertexCount]);
-        cache->sharedValid.reset(new uint8_t[vertexCount]);
-        cache->sharedCapacity = vertexCount;
-    }
-    cache->sharedCount = vertexCount;
+    if (vertexCount == 0 || cache->shared.size() == vertexCount) return;
+    cache->shared.resize(vertexCount);
+    cache->sharedValid.resize(vertexCount);
     const ViewportMapping mapping(settings.viewport);
-    ScreenVertex* shared = cache->shared.get();
-    uint8_t* valid = cache->sharedValid.get();
+    ScreenVertex* shared = cache->shared.data();
+    uint8_t* valid = cache->sharedValid.data();
     const auto mapRange = [&](unsigned task) {
         const size_t first = size_t(task) * kCodesPerTask, stop = std::min(vertexCount, first + kCodesPerTask);
         for (size_t i = first; i < stop; ++i) valid[i] = MapUnclippedToScreen(vertices[i], settings, mapping, &shared[i]);
@@ -496,8 +492,8 @@ void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* o
         }
     }
     ScreenPrimitiveBuilder builder(vertices, order, settings, codes, VertexSharing{}, out);
-    if (codes.shared && codes.sharedCount > highest) {
-        builder.UseSharedVertices(codes.shared.get(), codes.sharedValid.get());
+    if (codes.shared.size() > highest) {
+        builder.UseSharedVertices(codes.shared.data(), codes.sharedValid.data());
         for (size_t i = 0; i < primitiveCount; ++i) builder.Triangle(primitives[i]);
         return;
     }

@@ -24,13 +24,13 @@
 // position is already (sx, sy, sz, rhw).
 #pragma once
 
+#include "core/geometry/draw_buffer_allocator.h"
 #include "core/geometry/primitive_assembly.h"
 #include "core/geometry/processed_vertex.h"
 
 #include <d3d9.h>
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 namespace soft9 {
@@ -80,23 +80,23 @@ struct ScreenPrimitives {
 // (a draw built and drawn in parts); Reset it for other vertices.
 struct ScreenVertexCache {
     static constexpr uint32_t kNone = UINT32_MAX;
-    std::vector<DWORD> clipCodes;         // per processed vertex, filled on first use
-    std::vector<uint32_t> outside;        // its clip-plane bits (screen_primitives.cpp)
+    std::vector<DWORD, DrawBufferAllocator<DWORD>> clipCodes;       // per processed vertex, filled on first use
+    std::vector<uint32_t, DrawBufferAllocator<uint32_t>> outside;   // its clip-plane bits (screen_primitives.cpp)
     std::vector<uint32_t> screenIndex;    // its vertex in the current output, or kNone
     std::vector<uint32_t> inOutput;       // the processed vertices whose screenIndex is set
     // PrepareSharedScreenVertices: per processed vertex its ScreenVertex, as
     // an unclipped triangle maps it, and whether it has one (a finite
-    // position; w > 0 with clipping off). Default-initialized storage: the
-    // workers that fill it are the first to touch its pages.
-    std::unique_ptr<ScreenVertex[]> shared;
-    std::unique_ptr<uint8_t[]> sharedValid;
-    size_t sharedCapacity = 0, sharedCount = 0;
+    // position; w > 0 with clipping off); empty until prepared. Not zeroed
+    // (DrawBufferAllocator): the workers that fill it touch its pages first.
+    std::vector<ScreenVertex, DrawBufferAllocator<ScreenVertex>> shared;
+    std::vector<uint8_t, DrawBufferAllocator<uint8_t>> sharedValid;
     void Reset() {
         clipCodes.clear();
         outside.clear();
         screenIndex.clear();
         inOutput.clear();
-        sharedCount = 0;
+        shared.clear();
+        sharedValid.clear();
     }
 };
 

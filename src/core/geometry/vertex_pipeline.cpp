@@ -157,9 +157,9 @@ void DropPrimitivesWithInvalidVertices(const DrawVertices& vertices, std::vector
     });
 }
 
-void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings,
-                          const std::vector<DWORD>& codes, DWORD* clipUnion, DWORD* clipIntersection) {
-    const bool known = codes.size() == vertices.processed.size();
+void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings, const DWORD* codes,
+                          size_t codeCount, DWORD* clipUnion, DWORD* clipIntersection) {
+    const bool known = codeCount == vertices.processed.size();
     for (size_t i = 0; i < vertices.processed.size(); ++i) {
         if (!vertices.valid[i]) continue;
         const DWORD vertexCodes = known ? codes[i] : ClipCodes(vertices.processed[i].position, settings);

@@ -4,15 +4,13 @@
 // primitive assembly / clipping (screen_primitives.h).
 #pragma once
 
+#include "core/geometry/draw_buffer_allocator.h"
 #include "core/geometry/ff_vertex_program.h"
 #include "core/geometry/primitive_assembly.h"
 #include "core/geometry/processed_vertex.h"
 #include "core/geometry/vertex_fetch.h"
 
 #include <cstdint>
-#include <memory>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
 namespace soft9 {
@@ -39,36 +37,13 @@ struct VertexSource {
     const ShaderVertexSetup* shader = nullptr;
 };
 
-// An allocator whose resize leaves new elements default-initialized: for
-// trivial types, not zeroed. A draw's processed vertices are all written by
-// the workers that process them, so zeroing them first on the calling
-// thread (100 MB for a 500,000-vertex draw) was wasted, serial work.
-template <typename T>
-struct DefaultInitAllocator : std::allocator<T> {
-    template <typename U>
-    struct rebind {
-        using other = DefaultInitAllocator<U>;
-    };
-    DefaultInitAllocator() = default;
-    template <typename U>
-    DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
-    template <typename U>
-    void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
-        ::new (static_cast<void*>(p)) U;
-    }
-    template <typename U, typename... Args>
-    void construct(U* p, Args&&... args) {
-        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-    }
-};
-
 struct DrawVertices {
-    std::vector<ProcessedVertex, DefaultInitAllocator<ProcessedVertex>> processed;  // each distinct vertex once
+    std::vector<ProcessedVertex, DrawBufferAllocator<ProcessedVertex>> processed;  // each distinct vertex once
     // Per processed vertex: every element it reads lies inside its stream.
     // A vertex that is not (an index past the buffer) was read as zeros and
     // takes no part in a primitive.
     std::vector<uint8_t> valid;
-    std::vector<uint32_t> order;             // draw vertex i -> index into processed
+    std::vector<uint32_t, DrawBufferAllocator<uint32_t>> order;  // draw vertex i -> index into processed
 };
 
 // Removes the primitives that use a vertex DrawVertices marks invalid.
@@ -84,10 +59,10 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
 
 // ORs and ANDs the D3DCS_* codes of every valid processed vertex into
 // *clipUnion and *clipIntersection (the clip status of D3DCLIPSTATUS9).
-// `codes` holds them already when it has one per processed vertex
+// `codes` holds them already when codeCount is one per processed vertex
 // (PrepareScreenVertexCodes); otherwise they are worked out here.
 struct GeometrySettings;
-void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings,
-                          const std::vector<DWORD>& codes, DWORD* clipUnion, DWORD* clipIntersection);
+void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings, const DWORD* codes,
+                          size_t codeCount, DWORD* clipUnion, DWORD* clipIntersection);
 
 }  // namespace soft9
