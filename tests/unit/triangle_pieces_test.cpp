@@ -70,7 +70,7 @@ std::vector<uint32_t> GridIndices() {
     return indices;
 }
 
-void SetUpState(IDirect3DDevice9* device, DWORD fillMode) {
+void SetUpState(IDirect3DDevice9* device, DWORD fillMode, BOOL clipping) {
     D3DMATRIX identity{};
     identity._11 = identity._22 = identity._33 = identity._44 = 1.0f;
     ASSERT_EQ(device->SetTransform(D3DTS_WORLD, &identity), D3D_OK);
@@ -114,11 +114,12 @@ void SetUpState(IDirect3DDevice9* device, DWORD fillMode) {
     ASSERT_EQ(device->SetRenderState(D3DRS_ZENABLE, D3DZB_TRUE), D3D_OK);
     ASSERT_EQ(device->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW), D3D_OK);
     ASSERT_EQ(device->SetRenderState(D3DRS_FILLMODE, fillMode), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_CLIPPING, clipping), D3D_OK);
 }
 
 // Renders the grid with `threads` threads; `observed` sets a draw observer,
 // which makes the device build and draw the draw serially in one piece.
-Rendered RenderGrid(bool observed, unsigned threads, DWORD fillMode) {
+Rendered RenderGrid(bool observed, unsigned threads, DWORD fillMode, BOOL clipping) {
     soft9::WorkerPool::Instance().SetThreadCount(threads);
     DeviceFixture f(kWidth, kHeight, D3DFMT_A8R8G8B8, D3DFMT_D24S8);
     IDirect3DDevice9* device = f.device.get();
@@ -128,7 +129,7 @@ Rendered RenderGrid(bool observed, unsigned threads, DWORD fillMode) {
             [&](const soft9::ScreenPrimitives& screen) { observedTriangles += screen.primitives.size(); });
     }
     Rendered out;
-    SetUpState(device, fillMode);
+    SetUpState(device, fillMode, clipping);
     const std::vector<Vertex> vertices = GridVertices();
     const std::vector<uint32_t> indices = GridIndices();
     IDirect3DVertexBuffer9* vb = nullptr;
@@ -188,12 +189,12 @@ size_t DrawnPixels(const Rendered& image) {
     return drawn;
 }
 
-void ExpectSameAsSerial(DWORD fillMode) {
-    const Rendered serial = RenderGrid(true, 1, fillMode);
+void ExpectSameAsSerial(DWORD fillMode, BOOL clipping = TRUE) {
+    const Rendered serial = RenderGrid(true, 1, fillMode, clipping);
     ASSERT_EQ(serial.pixels.size(), size_t(kWidth) * kHeight * 4);
     EXPECT_GT(DrawnPixels(serial), size_t(kWidth) * kHeight / 10);
     for (unsigned threads : {1u, 2u, 4u}) {
-        const Rendered pieces = RenderGrid(false, threads, fillMode);
+        const Rendered pieces = RenderGrid(false, threads, fillMode, clipping);
         EXPECT_TRUE(pieces.pixels == serial.pixels) << threads << " threads";
         EXPECT_EQ(pieces.clipStatus.ClipUnion, serial.clipStatus.ClipUnion);
         EXPECT_EQ(pieces.clipStatus.ClipIntersection, serial.clipStatus.ClipIntersection);
@@ -208,6 +209,12 @@ TEST(TrianglePiecesTest, SolidDrawMatchesTheSerialPathForEveryThreadCount) { Exp
 
 TEST(TrianglePiecesTest, WireframeDrawMatchesTheSerialPathForEveryThreadCount) {
     ExpectSameAsSerial(D3DFILL_WIREFRAME);
+}
+
+// D3DRS_CLIPPING FALSE: nothing is clipped (the grid's near part is drawn
+// in front of the near plane), the clip status is still accumulated.
+TEST(TrianglePiecesTest, UnclippedDrawMatchesTheSerialPathForEveryThreadCount) {
+    ExpectSameAsSerial(D3DFILL_SOLID, FALSE);
 }
 
 }  // namespace

@@ -475,14 +475,6 @@ void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* o
                               const AssembledPrimitive* primitives, size_t primitiveCount,
                               const GeometrySettings& settings, const ScreenVertexCache& codes, ScreenPrimitives* out) {
     StartOutput(PrimitiveClass::kTriangle, primitiveCount, out);
-    // The piece shares screen vertices through a table over the span of
-    // processed vertices it uses, kept per thread (all kNone between
-    // pieces: the entries set are reset after the piece). A piece whose
-    // span is too wide for the table maps every corner on its own: the
-    // values are the same, there are only more of them.
-    constexpr uint32_t kMaxSharedSpan = 1u << 18;
-    thread_local std::vector<uint32_t> screenIndex;
-    thread_local std::vector<uint32_t> inOutput;
     uint32_t lowest = UINT32_MAX, highest = 0;
     for (size_t i = 0; i < primitiveCount; ++i) {
         for (uint32_t position : primitives[i].vertex) {
@@ -491,21 +483,31 @@ void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* o
             highest = std::max(highest, processed);
         }
     }
-    ScreenPrimitiveBuilder builder(vertices, order, settings, codes, VertexSharing{}, out);
+    if (primitiveCount == 0) return;
+    // The draw's shared screen vertices, when they were made.
     if (codes.shared.size() > highest) {
+        ScreenPrimitiveBuilder builder(vertices, order, settings, codes, VertexSharing{}, out);
         builder.UseSharedVertices(codes.shared.data(), codes.sharedValid.data());
         for (size_t i = 0; i < primitiveCount; ++i) builder.Triangle(primitives[i]);
         return;
     }
+    // Otherwise the piece's triangles share screen vertices through a table
+    // over the span of processed vertices the piece uses, kept per thread
+    // (all kNone between pieces: the entries set are reset after the
+    // piece). A piece whose span is too wide for the table maps every
+    // corner on its own: the values are the same, there are only more.
+    constexpr uint32_t kMaxSharedSpan = 1u << 18;
+    thread_local std::vector<uint32_t> screenIndex;
+    thread_local std::vector<uint32_t> inOutput;
     VertexSharing sharing;
-    if (primitiveCount > 0 && highest - lowest < kMaxSharedSpan) {
+    if (highest - lowest < kMaxSharedSpan) {
         const size_t span = size_t(highest - lowest) + 1;
         if (screenIndex.size() < span) screenIndex.resize(span, ScreenVertexCache::kNone);
         inOutput.clear();
         sharing = VertexSharing{screenIndex.data(), lowest, &inOutput};
     }
-    ScreenPrimitiveBuilder pieceBuilder(vertices, order, settings, codes, sharing, out);
-    for (size_t i = 0; i < primitiveCount; ++i) pieceBuilder.Triangle(primitives[i]);
+    ScreenPrimitiveBuilder builder(vertices, order, settings, codes, sharing, out);
+    for (size_t i = 0; i < primitiveCount; ++i) builder.Triangle(primitives[i]);
     if (sharing.screenIndex) {
         for (uint32_t processed : inOutput) screenIndex[processed - lowest] = ScreenVertexCache::kNone;
     }
