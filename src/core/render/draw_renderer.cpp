@@ -136,9 +136,15 @@ struct SetUpTriangle {
     uint32_t primitive;  // index into the piece's screen primitives
 };
 
+// The triangles one piece draws in one tile: binned[begin, end).
+struct TileBin {
+    uint32_t tile, begin, end;
+};
+
 // One piece, set up and binned: its triangles that may cover pixels, and
 // per tile the ones it draws there (a counting sort by tile, stable, so in
-// submission order).
+// submission order, over the tiles the piece touches only: a small draw
+// must not pay for every tile of the target).
 struct BinnedPiece {
     ScreenPrimitives storage;
     TriangleSlice slice;
@@ -147,9 +153,8 @@ struct BinnedPiece {
     std::vector<SetUpTriangle> triangles;
     size_t triangleCount = 0;
     std::vector<uint32_t> entryTile, entryTriangle;  // (tile, triangle) in submission order
-    std::vector<uint32_t> tileStart;                 // per tile + 1: where its triangles start in `binned`
     std::vector<uint32_t> binned;                    // indices into `triangles`, grouped by tile
-    std::vector<unsigned> busy;                      // tiles with triangles
+    std::vector<TileBin> bins;                       // the tiles with triangles, in tile order
     uint64_t area = 0;                               // pixels of the triangles' clipped bounding boxes
 };
 
@@ -172,7 +177,7 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
     piece->triangleCount = 0;
     piece->entryTile.clear();
     piece->entryTriangle.clear();
-    piece->busy.clear();
+    piece->bins.clear();
     piece->area = 0;
     for (size_t n = 0; n < piece->slice.count; ++n) {
         const uint32_t primitive = uint32_t(piece->slice.first + n);
@@ -209,20 +214,28 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
             }
         }
     }
-    // Counting sort by tile; entries of a tile keep their order.
-    const unsigned tiles = grid.Count();
-    std::vector<uint32_t>& start = piece->tileStart;
-    start.assign(tiles + 1, 0);
-    for (uint32_t tile : piece->entryTile) ++start[tile + 1];
-    for (unsigned tile = 0; tile < tiles; ++tile) {
-        if (start[tile + 1] != 0) piece->busy.push_back(tile);
-        start[tile + 1] += start[tile];
+    // Counting sort by tile over the touched tiles; entries of a tile keep
+    // their order. The per-thread counters are all zero between pieces.
+    thread_local std::vector<uint32_t> counters;
+    if (counters.size() < grid.Count()) counters.resize(grid.Count(), 0);
+    for (uint32_t tile : piece->entryTile) {
+        if (counters[tile]++ == 0) piece->bins.push_back({tile, 0, 0});
+    }
+    std::sort(piece->bins.begin(), piece->bins.end(),
+              [](const TileBin& a, const TileBin& b) { return a.tile < b.tile; });
+    uint32_t at = 0;
+    for (TileBin& bin : piece->bins) {
+        bin.begin = at;
+        at += counters[bin.tile];
+        counters[bin.tile] = bin.begin;  // now the tile's next slot
     }
     piece->binned.resize(piece->entryTile.size());
-    for (size_t e = 0; e < piece->entryTile.size(); ++e) piece->binned[start[piece->entryTile[e]]++] = piece->entryTriangle[e];
-    // Each start moved to the next tile's: shift back.
-    for (unsigned tile = tiles; tile > 0; --tile) start[tile] = start[tile - 1];
-    start[0] = 0;
+    for (size_t e = 0; e < piece->entryTile.size(); ++e)
+        piece->binned[counters[piece->entryTile[e]]++] = piece->entryTriangle[e];
+    for (TileBin& bin : piece->bins) {
+        bin.end = counters[bin.tile];
+        counters[bin.tile] = 0;
+    }
 }
 
 // The planes and merge values of a set-up triangle.
@@ -294,7 +307,8 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
     uint64_t area = 0;
     for (unsigned k = 0; k < count; ++k) {
         area += scratch.pieces[k].area;
-        for (unsigned tile : scratch.pieces[k].busy) {
+        for (const TileBin& bin : scratch.pieces[k].bins) {
+            const unsigned tile = bin.tile;
             if (scratch.tileBusy[tile]) continue;
             scratch.tileBusy[tile] = 1;
             scratch.busy.push_back(tile);
@@ -307,8 +321,10 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
         TriangleShading shading;
         for (unsigned k = 0; k < count; ++k) {
             const BinnedPiece& piece = scratch.pieces[k];
-            const uint32_t stop = piece.tileStart[tile + 1];
-            for (uint32_t e = piece.tileStart[tile]; e < stop; ++e) {
+            const auto bin = std::lower_bound(piece.bins.begin(), piece.bins.end(), tile,
+                                              [](const TileBin& b, unsigned t) { return b.tile < t; });
+            if (bin == piece.bins.end() || bin->tile != tile) continue;
+            for (uint32_t e = bin->begin; e < bin->end; ++e) {
                 const SetUpTriangle& triangle = piece.triangles[piece.binned[e]];
                 SetUpShading(context, piece.slice, triangle, &shading);
                 DrawTriangleInTile(context, triangle.edges, shading, rect);
