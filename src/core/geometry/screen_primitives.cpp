@@ -420,7 +420,9 @@ void PrepareScreenVertexCodes(const ProcessedVertex* vertices, size_t vertexCoun
 
 void PrepareSharedScreenVertices(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
                                  ScreenVertexCache* cache) {
-    if (vertexCount == 0 || cache->shared.size() == vertexCount) return;
+    // Shared indices are kSharedScreenVertex + the processed vertex: a draw
+    // of more vertices than that (never seen: 400 GB of them) keeps its own.
+    if (vertexCount == 0 || vertexCount > kSharedScreenVertex || cache->shared.size() == vertexCount) return;
     cache->shared.resize(vertexCount);
     cache->sharedValid.resize(vertexCount);
     const ViewportMapping mapping(settings.viewport);
