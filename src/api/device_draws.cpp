@@ -71,8 +71,11 @@ std::vector<int64_t> IndexedVertices(const uint8_t* indices, size_t available, b
 
 // What a draw works in, kept per thread and reused by the next draw on it
 // (a draw never runs inside another on the same thread), so that a small
-// draw allocates next to nothing. A large draw's storage is given back
-// after it rather than held for good.
+// draw allocates next to nothing. A large draw's storage is kept while the
+// draws use a good part of it (the same large mesh drawn frame after frame:
+// faulting its 200 MB in again every frame cost more CPU time than setting
+// up its triangles, bench geometry_lit) and given back after a draw that
+// uses less than a quarter of it.
 struct DrawScratch {
     std::vector<AssembledPrimitive> primitives, drawn;
     DrawVertices vertices;
@@ -84,6 +87,10 @@ struct DrawScratch {
         if (vertices.processed.capacity() <= kKeptVertices && primitives.capacity() <= kKeptVertices &&
             screen.vertices.capacity() <= 3 * kKeptVertices)
             return;
+        const bool wellUsed = vertices.processed.size() * 4 >= vertices.processed.capacity() &&
+                              primitives.size() * 4 >= primitives.capacity() &&
+                              screen.vertices.size() * 4 >= screen.vertices.capacity();
+        if (wellUsed) return;
         *this = DrawScratch{};
     }
 };
@@ -193,10 +200,35 @@ void Device::RunDraw(const DrawRequest& request) {
             list = &scratch.drawn;
         }
         const std::vector<AssembledPrimitive>& drawn = *list;
-        if (!setup.pretransformed)
-            AccumulateClipStatus(vertices, settings, &fixedFunction_.clipStatus.ClipUnion,
-                                 &fixedFunction_.clipStatus.ClipIntersection);
         screenCache.Reset();
+        // The triangles' clip codes, once per processed vertex (on the
+        // workers for a large draw); the clip status reads them too.
+        if (primitiveClass == PrimitiveClass::kTriangle)
+            PrepareScreenVertexCodes(vertices.processed.data(), vertices.processed.size(), settings, &screenCache);
+        if (!setup.pretransformed)
+            AccumulateClipStatus(vertices, settings, screenCache.clipCodes.data(), screenCache.clipCodes.size(),
+                                 &fixedFunction_.clipStatus.ClipUnion, &fixedFunction_.clipStatus.ClipIntersection);
+        if (pixels && !drawObserver_ && primitiveClass == PrimitiveClass::kTriangle) {
+            // Triangles are built into screen primitives piece by piece on
+            // the workers, as they are set up and binned
+            // (RenderScreenTrianglePieces): the same triangles in the same
+            // order as the serial build below gives.
+            // With solid fill every processed vertex is mapped to the
+            // screen once, on the workers, and the pieces name those
+            // vertices instead of copying them.
+            const bool solid = pixels->fillMode != D3DFILL_POINT && pixels->fillMode != D3DFILL_WIREFRAME;
+            if (solid && drawn.size() > kScreenTrianglePiece)
+                PrepareSharedScreenVertices(vertices.processed.data(), vertices.processed.size(), settings,
+                                            &screenCache);
+            const size_t pieces = (drawn.size() + kScreenTrianglePiece - 1) / kScreenTrianglePiece;
+            RenderScreenTrianglePieces(unsigned(pieces), [&](unsigned piece, ScreenPrimitives* out) {
+                const size_t first = size_t(piece) * kScreenTrianglePiece;
+                BuildScreenTrianglePiece(vertices.processed.data(), vertices.order.data(), drawn.data() + first,
+                                         std::min(kScreenTrianglePiece, drawn.size() - first), settings, screenCache,
+                                         out);
+            }, screenCache.shared.data(), *pixels);
+            continue;
+        }
         for (size_t first = 0; first == 0 || first < drawn.size(); first += partSize) {  // once when empty
             const size_t count = std::min(partSize, drawn.size() - first);
             BuildScreenPrimitives(vertices.processed.data(), vertices.processed.size(), vertices.order.data(),

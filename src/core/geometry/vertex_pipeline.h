@@ -4,6 +4,7 @@
 // primitive assembly / clipping (screen_primitives.h).
 #pragma once
 
+#include "core/geometry/draw_buffer_allocator.h"
 #include "core/geometry/ff_vertex_program.h"
 #include "core/geometry/primitive_assembly.h"
 #include "core/geometry/processed_vertex.h"
@@ -37,12 +38,12 @@ struct VertexSource {
 };
 
 struct DrawVertices {
-    std::vector<ProcessedVertex> processed;  // each distinct vertex once
+    std::vector<ProcessedVertex, DrawBufferAllocator<ProcessedVertex>> processed;  // each distinct vertex once
     // Per processed vertex: every element it reads lies inside its stream.
     // A vertex that is not (an index past the buffer) was read as zeros and
     // takes no part in a primitive.
     std::vector<uint8_t> valid;
-    std::vector<uint32_t> order;             // draw vertex i -> index into processed
+    std::vector<uint32_t, DrawBufferAllocator<uint32_t>> order;  // draw vertex i -> index into processed
 };
 
 // Removes the primitives that use a vertex DrawVertices marks invalid.
@@ -56,10 +57,12 @@ void DropPrimitivesWithInvalidVertices(const DrawVertices& vertices, std::vector
 void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup, const std::vector<int64_t>& sequence,
                          DrawVertices* out);
 
-// ORs and ANDs the D3DCS_* codes of every processed vertex into *clipUnion
-// and *clipIntersection (the clip status of D3DCLIPSTATUS9).
+// ORs and ANDs the D3DCS_* codes of every valid processed vertex into
+// *clipUnion and *clipIntersection (the clip status of D3DCLIPSTATUS9).
+// `codes` holds them already when codeCount is one per processed vertex
+// (PrepareScreenVertexCodes); otherwise they are worked out here.
 struct GeometrySettings;
-void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings, DWORD* clipUnion,
-                          DWORD* clipIntersection);
+void AccumulateClipStatus(const DrawVertices& vertices, const GeometrySettings& settings, const DWORD* codes,
+                          size_t codeCount, DWORD* clipUnion, DWORD* clipIntersection);
 
 }  // namespace soft9
