@@ -30,6 +30,11 @@ mkdir -p "$corpus" "$build/artifacts"
 cp -n "fuzz/corpus/$name"/* "$corpus"/ 2>/dev/null || true
 export ASAN_OPTIONS="detect_leaks=1 allocator_may_return_null=1 ${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1 halt_on_error=1 ${UBSAN_OPTIONS:-}"
+# SOFT9_SHADER_JIT=0 by default: the documented runs (docs/robustness.md)
+# fuzz the interpreter, which is the reference; the JIT compiles each new
+# program with LLVM (10-30 ms), which would cut the executions a hundredfold.
+# SOFT9_SHADER_JIT=1 fuzzes the JIT's translation instead.
+export SOFT9_SHADER_JIT="${SOFT9_SHADER_JIT:-0}"
 # SOFT9_THREADS=1: one rendering thread, so a finding replays exactly.
 # More than one job: libFuzzer's fork mode, logs in fuzz-N.log.
 jobs=()
