@@ -95,6 +95,10 @@ namespace {
             BlendSourceAlphaOverQuad(target, fragments->x, fragments->y, live, source);
             continue;
         }
+        if (!blend.enabled && blend.clampToUnit && CanBlendSourceAlphaOver(target)) {
+            WriteSourceQuad(target, fragments->x, fragments->y, live, source);  // clamps and stores in one pass
+            continue;
+        }
         ClampSourceQuad(blend, &source);  // idempotent: a second sample clamps again harmlessly
         if (blend.enabled) {
             QuadColor destination = source;  // defined values in the lanes not loaded

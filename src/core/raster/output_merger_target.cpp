@@ -2,6 +2,7 @@
 
 #include "core/format/format_info.h"
 #include "core/format/texel_codec.h"
+#include "core/raster/argb_quad_simd.h"
 #include "core/raster/quad_simd.h"
 
 #include <cmath>
@@ -90,64 +91,17 @@ void StoreArgb(const ColorTargetSetup& setup, unsigned x, unsigned y, QuadMask l
 }
 
 #if defined(__SSE2__)
-// BlendSourceAlphaOverQuad in SSE2: the four pixels in one register per
-// channel. Every step is the scalar one of LoadArgb, BlendQuad and
-// StoreArgb on four lanes (int32 -> float conversion and the 1/255
-// product, the two products and the sum, MAXPS/MINPS saturation as in
-// quad_simd.h, truncating conversion of x * 255 + 0.5), so the bits are
-// the same.
+// BlendSourceAlphaOverQuad in SSE2 (argb_quad_simd.h): the four pixels in
+// one register per channel, the steps of LoadArgb, BlendQuad and StoreArgb
+// on four lanes, so the same bits.
 template <bool HasAlpha>
 void BlendSourceAlphaOverArgb(const ColorTargetSetup& setup, unsigned x, unsigned y, QuadMask live,
                               const QuadColor& source) {
-    uint8_t* const row0 = PixelAddress(setup, x, y, 0);
-    uint8_t* const row1 = PixelAddress(setup, x, y, 2);
-    __m128i pixels;
-    if (live == kFullQuad) {
-        pixels = _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row0)),
-                                    _mm_loadl_epi64(reinterpret_cast<const __m128i*>(row1)));
-    } else {
-        // Only live pixels are read: a quad may hang over the surface edge.
-        alignas(16) uint32_t v[kQuadPixels] = {0, 0, 0, 0};
-        for (unsigned i = 0; i < kQuadPixels; ++i) {
-            if ((live >> i) & 1u) std::memcpy(&v[i], PixelAddress(setup, x, y, i), 4);
-        }
-        pixels = _mm_load_si128(reinterpret_cast<const __m128i*>(v));
-    }
-    const __m128i byteMask = _mm_set1_epi32(0xFF);
-    const __m128 toUnit = _mm_set1_ps(1.0f / 255.0f), zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-    const __m128 toByte = _mm_set1_ps(255.0f), half = _mm_set1_ps(0.5f);
-    const auto unpack = [&](int shift) {
-        return _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(pixels, shift), byteMask)), toUnit);
-    };
-    const auto saturate = [&](__m128 v) { return _mm_min_ps(_mm_max_ps(v, zero), one); };
-    const __m128 sourceAlpha = saturate(_mm_loadu_ps(source.a));
-    const __m128 inverse = _mm_sub_ps(one, sourceAlpha);
-    // saturate(s * As + d * (1 - As)) as a byte, round(x * 255).
-    const auto blendChannel = [&](const float* s, __m128 d) {
-        const __m128 blended = _mm_add_ps(_mm_mul_ps(saturate(_mm_loadu_ps(s)), sourceAlpha), _mm_mul_ps(d, inverse));
-        return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(saturate(blended), toByte), half));
-    };
-    const __m128i r = blendChannel(source.r, unpack(16));
-    const __m128i g = blendChannel(source.g, unpack(8));
-    const __m128i b = blendChannel(source.b, unpack(0));
-    __m128i a;
-    if constexpr (HasAlpha) {
-        a = blendChannel(source.a, unpack(24));
-    } else {
-        a = byteMask;  // X8R8G8B8: the X byte is written as ones
-    }
-    const __m128i packed = _mm_or_si128(_mm_or_si128(_mm_slli_epi32(a, 24), _mm_slli_epi32(r, 16)),
-                                        _mm_or_si128(_mm_slli_epi32(g, 8), b));
-    if (live == kFullQuad) {
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(row0), packed);
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(row1), _mm_unpackhi_epi64(packed, packed));
-        return;
-    }
-    alignas(16) uint32_t out[kQuadPixels];
-    _mm_store_si128(reinterpret_cast<__m128i*>(out), packed);
-    for (unsigned i = 0; i < kQuadPixels; ++i) {
-        if ((live >> i) & 1u) std::memcpy(PixelAddress(setup, x, y, i), &out[i], 4);
-    }
+    const __m128i pixels = LoadArgbQuad(setup, x, y, live);
+    const __m128i packed = BlendSourceAlphaOverLanes<HasAlpha>(
+        pixels, SaturateLanes(_mm_loadu_ps(source.r)), SaturateLanes(_mm_loadu_ps(source.g)),
+        SaturateLanes(_mm_loadu_ps(source.b)), SaturateLanes(_mm_loadu_ps(source.a)));
+    StoreArgbQuad(setup, x, y, live, packed);
 }
 #else
 template <bool HasAlpha>
@@ -273,6 +227,24 @@ void BlendSourceAlphaOverQuad(const ColorTargetSetup& setup, unsigned x, unsigne
     if (!live) return;
     if (setup.path == ColorTargetPath::Argb8888) BlendSourceAlphaOverArgb<true>(setup, x, y, live, source);
     else BlendSourceAlphaOverArgb<false>(setup, x, y, live, source);
+}
+
+void WriteSourceQuad(const ColorTargetSetup& setup, unsigned x, unsigned y, QuadMask live, const QuadColor& source) {
+    if (!live) return;
+#if defined(__SSE2__)
+    const __m128 r = SaturateLanes(_mm_loadu_ps(source.r)), g = SaturateLanes(_mm_loadu_ps(source.g));
+    const __m128 b = SaturateLanes(_mm_loadu_ps(source.b)), a = SaturateLanes(_mm_loadu_ps(source.a));
+    const __m128i packed = setup.path == ColorTargetPath::Argb8888 ? PackSaturatedArgb<true>(r, g, b, a)
+                                                                   : PackSaturatedArgb<false>(r, g, b, a);
+    StoreArgbQuad(setup, x, y, live, packed);
+#else
+    QuadColor s = source;
+    SaturateFour(s.r);
+    SaturateFour(s.g);
+    SaturateFour(s.b);
+    SaturateFour(s.a);
+    StoreColorQuad(setup, x, y, live, s);
+#endif
 }
 
 }  // namespace soft9

@@ -80,5 +80,11 @@ inline bool CanBlendSourceAlphaOver(const ColorTargetSetup& setup) {
 void BlendSourceAlphaOverQuad(const ColorTargetSetup& setup, unsigned x, unsigned y, QuadMask live,
                               const QuadColor& source);
 
+// For a target CanBlendSourceAlphaOver accepts, blending off: what
+// ClampSourceQuad (UNORM: saturate) and StoreColorQuad do, in one pass on
+// SSE2 registers (round(saturate(x) * 255) per channel, the X byte of
+// X8R8G8B8 as ones), without writing the clamp back into `source`.
+void WriteSourceQuad(const ColorTargetSetup& setup, unsigned x, unsigned y, QuadMask live, const QuadColor& source);
+
 
 }  // namespace soft9

@@ -1,5 +1,6 @@
 #include "core/render/pixel_pipeline.h"
 
+#include "core/render/pixel_pipeline_diffuse_fill.h"
 #include "core/raster/quad_simd.h"
 
 #include <algorithm>
@@ -182,10 +183,47 @@ bool MergerReadsEyeW(const PixelPipelineSetup& setup) {
 
 void ShadeQuads(const PixelPipelineSetup& setup, const MergePrimitive& primitive, const QuadInterpolants* quads,
                 const int32_t* quadX, const int32_t* quadY, const uint32_t* coverage, unsigned count) {
+    const DiffuseFillPath fused = DiffuseFillPathOf(setup);
+    if (fused != DiffuseFillPath::None) {
+        const uint64_t passed = ShadeDiffuseFillQuads(fused, setup, primitive, quads, quadX, quadY, coverage, count);
+        if (setup.occlusionSamples && passed) setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
+        return;
+    }
+    ShadeQuadsGeneral(setup, primitive, quads, quadX, quadY, coverage, count);
+}
+
+void ShadeQuadsGeneral(const PixelPipelineSetup& setup, const MergePrimitive& primitive,
+                       const QuadInterpolants* quads, const int32_t* quadX, const int32_t* quadY,
+                       const uint32_t* coverage, unsigned count) {
     OcclusionTally tally(setup);
     ShadeQuadsWith(setup, primitive, quads, quadX, quadY, coverage, count, [&](unsigned, QuadFragments& fragments) {
         tally.Add(MergeQuad(setup.merger, primitive, &fragments));
     });
+}
+
+void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                        const MergePrimitive& primitive, const RasterQuad* quads, unsigned count) {
+    const DiffuseFillPath fused = DiffuseFillPathOf(setup);
+    uint64_t passed = 0;
+    if (fused != DiffuseFillPath::None &&
+        ShadeDiffuseFillRasterQuads(fused, setup, planes, primitive, quads, count, &passed)) {
+        if (setup.occlusionSamples && passed) setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
+        return;
+    }
+    QuadInterpolants interpolated[kRasterQuadBatch];
+    int32_t xs[kRasterQuadBatch], ys[kRasterQuadBatch];
+    uint32_t coverage[kRasterQuadBatch];
+    for (unsigned first = 0; first < count; first += kRasterQuadBatch) {
+        const unsigned n = std::min(kRasterQuadBatch, count - first);
+        for (unsigned i = 0; i < n; ++i) {
+            const RasterQuad& quad = quads[first + i];
+            InterpolateQuad(planes, quad.x, quad.y, &interpolated[i]);
+            xs[i] = quad.x;
+            ys[i] = quad.y;
+            coverage[i] = quad.coverage;
+        }
+        ShadeQuads(setup, primitive, interpolated, xs, ys, coverage, n);
+    }
 }
 
 void ShadeQuadsCoverageAlpha(const PixelPipelineSetup& setup, const MergePrimitive& primitive,

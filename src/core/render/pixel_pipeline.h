@@ -8,6 +8,7 @@
 #include "core/geometry/point_and_fill_conversion.h"
 #include "core/pixel/texture_stage_cascade.h"
 #include "core/raster/output_merger.h"
+#include "core/raster/rasterize_triangle.h"
 #include "core/raster/sample_pattern.h"
 #include "core/raster/triangle_interpolants.h"
 #include "core/raster/triangle_setup.h"
@@ -75,6 +76,19 @@ bool MergerReadsEyeW(const PixelPipelineSetup& setup);
 
 void ShadeQuads(const PixelPipelineSetup& setup, const MergePrimitive& primitive, const QuadInterpolants* quads,
                 const int32_t* quadX, const int32_t* quadY, const uint32_t* coverage, unsigned count);
+
+// ShadeQuads without the fused fill path (pixel_pipeline_diffuse_fill.h):
+// every stage as the general pipeline runs it. The same images; tests
+// compare the two.
+void ShadeQuadsGeneral(const PixelPipelineSetup& setup, const MergePrimitive& primitive,
+                       const QuadInterpolants* quads, const int32_t* quadX, const int32_t* quadY,
+                       const uint32_t* coverage, unsigned count);
+
+// The rasterized quads of one triangle: InterpolateQuad for each, then
+// ShadeQuads, or for the fused fill path's state the whole batch from the
+// planes with no QuadInterpolants in between (the same images).
+void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                        const MergePrimitive& primitive, const RasterQuad* quads, unsigned count);
 
 // The same with each pixel's alpha multiplied by alphaCoverage[q * 4 + i]
 // (0..1) before the merger: antialiased lines (D3DRS_ANTIALIASEDLINEENABLE,

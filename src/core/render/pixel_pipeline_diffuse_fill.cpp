@@ -1,0 +1,203 @@
+#include "core/render/pixel_pipeline_diffuse_fill.h"
+
+#include "core/raster/argb_quad_simd.h"
+
+namespace soft9 {
+
+#if defined(__SSE2__)
+
+DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup& setup) {
+    const TextureStageSetup& stages = setup.stages;
+    if (setup.shader.program || !stages.singleSelection || setup.specularEnable || stages.textureReadMask != 0)
+        return DiffuseFillPath::None;
+    // Both selections read the interpolated diffuse color.
+    StageColors probe;
+    TextureStageQuadInputs inputs;
+    inputs.diffuse = &probe;
+    inputs.specular = &probe + 1;  // any other address: never the diffuse one
+    if (SelectedStageSource(stages, inputs, false) != &probe || SelectedStageSource(stages, inputs, true) != &probe)
+        return DiffuseFillPath::None;
+    const OutputMergerSetup& merger = setup.merger;
+    if (merger.fog.kind != PixelFogKind::None || merger.alphaTest.enabled || merger.compareW ||
+        merger.targetCount != 1)
+        return DiffuseFillPath::None;
+    const ColorTargetSetup& target = merger.targets[0];
+    if (!CanBlendSourceAlphaOver(target)) return DiffuseFillPath::None;  // A/X8R8G8B8, all channels, no sRGB
+    const BlendSetup& blend = merger.blend[0];
+    const bool hasAlpha = target.path == ColorTargetPath::Argb8888;
+    if (blend.sourceAlphaOver) return hasAlpha ? DiffuseFillPath::BlendArgb : DiffuseFillPath::BlendXrgb;
+    if (!blend.enabled && blend.clampToUnit) return hasAlpha ? DiffuseFillPath::WriteArgb : DiffuseFillPath::WriteXrgb;
+    return DiffuseFillPath::None;
+}
+
+namespace {
+
+// The merger's steps after the pixel stage for one quad whose saturated
+// diffuse color is r, g, b, a: depth/stencil, then the blend or the store.
+template <bool HasAlpha, bool Blend>
+[[gnu::always_inline]] inline QuadMask MergeDiffuseQuad(const OutputMergerSetup& merger,
+                                                        const MergePrimitive& primitive, unsigned x, unsigned y,
+                                                        QuadMask live, const float* z, __m128 r, __m128 g, __m128 b,
+                                                        __m128 a) {
+    live = DepthStencilQuad(merger.depthStencil, x, y, live, z, primitive.depthOffset, primitive.counterClockwise);
+    if (!live) return 0;
+    const ColorTargetSetup& target = merger.targets[0];
+    __m128i packed;
+    if constexpr (Blend) {
+        packed = BlendSourceAlphaOverLanes<HasAlpha>(LoadArgbQuad(target, x, y, live), r, g, b, a);
+    } else {
+        packed = PackSaturatedArgb<HasAlpha>(r, g, b, a);
+    }
+    StoreArgbQuad(target, x, y, live, packed);
+    return live;
+}
+
+inline unsigned CountPixels(QuadMask mask) { return unsigned(__builtin_popcount(mask)); }
+
+template <bool HasAlpha, bool Blend>
+uint64_t ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primitive,
+                        const QuadInterpolants* quads, const int32_t* quadX, const int32_t* quadY,
+                        const uint32_t* coverage, unsigned count) {
+    const bool counting = setup.occlusionSamples != nullptr;
+    uint64_t passed = 0;
+    for (unsigned q = 0; q < count; ++q) {
+        const QuadMask live = coverage[q] & kFullQuad;
+        if (!live) continue;
+        const float(*diffuse)[4] = quads[q].varying + kVaryingDiffuse * 4;
+        const QuadMask written = MergeDiffuseQuad<HasAlpha, Blend>(
+            setup.merger, primitive, unsigned(quadX[q]), unsigned(quadY[q]), live, quads[q].z,
+            SaturateLanes(_mm_loadu_ps(diffuse[0])), SaturateLanes(_mm_loadu_ps(diffuse[1])),
+            SaturateLanes(_mm_loadu_ps(diffuse[2])), SaturateLanes(_mm_loadu_ps(diffuse[3])));
+        if (counting) passed += CountPixels(written);
+    }
+    return passed;
+}
+
+// A plane's values at the four pixels, (atOrigin + ddx * x) + ddy * y as
+// InterpolateQuad's EvaluateInto computes them.
+struct PlaneLanes {
+    __m128 atOrigin, ddx, ddy;
+    explicit PlaneLanes(const AttributePlane& plane)
+        : atOrigin(_mm_set1_ps(plane.atOrigin)), ddx(_mm_set1_ps(plane.ddx)), ddy(_mm_set1_ps(plane.ddy)) {}
+    __m128 At(__m128 x, __m128 y) const {
+        return _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x)), _mm_mul_ps(ddy, y));
+    }
+};
+
+template <bool HasAlpha, bool Blend, bool UnitWeight>
+uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                              const MergePrimitive& primitive, const AttributePlane* const* diffuse,
+                              const RasterQuad* quads, unsigned count) {
+    const bool counting = setup.occlusionSamples != nullptr;
+    const bool readsZ = setup.merger.depthStencil.run != nullptr;
+    const PlaneLanes z(planes.z), weight(planes.weight);
+    const PlaneLanes r(*diffuse[0]), g(*diffuse[1]), b(*diffuse[2]), a(*diffuse[3]);
+    const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
+    // Pixel i of a quad is (x + (i & 1), y + (i >> 1)): dx + 0 is dx bit for
+    // bit (a converted integer is never -0), so these are InterpolateQuad's
+    // {dx, dx + 1, dx, dx + 1} and {dy, dy, dy + 1, dy + 1}.
+    const __m128 stepX = _mm_setr_ps(0.0f, 1.0f, 0.0f, 1.0f), stepY = _mm_setr_ps(0.0f, 0.0f, 1.0f, 1.0f);
+    uint64_t passed = 0;
+    for (unsigned q = 0; q < count; ++q) {
+        const RasterQuad& quad = quads[q];
+        const QuadMask live = quad.coverage & kFullQuad;
+        if (!live) continue;
+        const __m128 x = _mm_add_ps(_mm_set1_ps(static_cast<float>(quad.x - planes.originX)), stepX);
+        const __m128 y = _mm_add_ps(_mm_set1_ps(static_cast<float>(quad.y - planes.originY)), stepY);
+        alignas(16) float depth[kQuadPixels];
+        if (readsZ) _mm_store_ps(depth, z.At(x, y));
+        __m128 vr = r.At(x, y), vg = g.At(x, y), vb = b.At(x, y), va = a.At(x, y);
+        if constexpr (!UnitWeight) {
+            // InterpolatePerspective: q clamped to minimumWeight (q > min ?
+            // q : min is MAXPS(q, min)), then v * (1 / q).
+            const __m128 inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x, y), minimumWeight));
+            vr = _mm_mul_ps(vr, inverseQ);
+            vg = _mm_mul_ps(vg, inverseQ);
+            vb = _mm_mul_ps(vb, inverseQ);
+            va = _mm_mul_ps(va, inverseQ);
+        }
+        const QuadMask written =
+            MergeDiffuseQuad<HasAlpha, Blend>(setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live,
+                                              depth, SaturateLanes(vr), SaturateLanes(vg), SaturateLanes(vb),
+                                              SaturateLanes(va));
+        if (counting) passed += CountPixels(written);
+    }
+    return passed;
+}
+
+template <bool HasAlpha, bool Blend>
+uint64_t ShadeRasterQuadsWeighted(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                                  const MergePrimitive& primitive, const AttributePlane* const* diffuse,
+                                  const RasterQuad* quads, unsigned count) {
+    return planes.unitWeight
+               ? ShadeRasterQuadsWith<HasAlpha, Blend, true>(setup, planes, primitive, diffuse, quads, count)
+               : ShadeRasterQuadsWith<HasAlpha, Blend, false>(setup, planes, primitive, diffuse, quads, count);
+}
+
+}  // namespace
+
+uint64_t ShadeDiffuseFillQuads(DiffuseFillPath path, const PixelPipelineSetup& setup,
+                               const MergePrimitive& primitive, const QuadInterpolants* quads, const int32_t* quadX,
+                               const int32_t* quadY, const uint32_t* coverage, unsigned count) {
+    switch (path) {
+        case DiffuseFillPath::BlendArgb:
+            return ShadeQuadsWith<true, true>(setup, primitive, quads, quadX, quadY, coverage, count);
+        case DiffuseFillPath::BlendXrgb:
+            return ShadeQuadsWith<false, true>(setup, primitive, quads, quadX, quadY, coverage, count);
+        case DiffuseFillPath::WriteArgb:
+            return ShadeQuadsWith<true, false>(setup, primitive, quads, quadX, quadY, coverage, count);
+        case DiffuseFillPath::WriteXrgb:
+            return ShadeQuadsWith<false, false>(setup, primitive, quads, quadX, quadY, coverage, count);
+        case DiffuseFillPath::None: break;
+    }
+    return 0;
+}
+
+bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup& setup,
+                                 const TriangleInterpolants& planes, const MergePrimitive& primitive,
+                                 const RasterQuad* quads, unsigned count, uint64_t* passed) {
+    // Rasterization reads z only when a test runs, InterpolateQuad's other
+    // rows (rhw, the constant components) are not read on this path.
+    const AttributePlane* diffuse[4] = {nullptr, nullptr, nullptr, nullptr};
+    for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
+        const unsigned component = planes.perspectiveComponent[j];
+        if (component / 4 == kVaryingDiffuse) diffuse[component % 4] = &planes.perspective[j];
+    }
+    for (const AttributePlane* plane : diffuse) {
+        if (!plane) return false;
+    }
+    switch (path) {
+        case DiffuseFillPath::BlendArgb:
+            *passed = ShadeRasterQuadsWeighted<true, true>(setup, planes, primitive, diffuse, quads, count);
+            return true;
+        case DiffuseFillPath::BlendXrgb:
+            *passed = ShadeRasterQuadsWeighted<false, true>(setup, planes, primitive, diffuse, quads, count);
+            return true;
+        case DiffuseFillPath::WriteArgb:
+            *passed = ShadeRasterQuadsWeighted<true, false>(setup, planes, primitive, diffuse, quads, count);
+            return true;
+        case DiffuseFillPath::WriteXrgb:
+            *passed = ShadeRasterQuadsWeighted<false, false>(setup, planes, primitive, diffuse, quads, count);
+            return true;
+        case DiffuseFillPath::None: break;
+    }
+    return false;
+}
+
+#else  // no SSE2: the general path everywhere
+
+DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup&) { return DiffuseFillPath::None; }
+
+uint64_t ShadeDiffuseFillQuads(DiffuseFillPath, const PixelPipelineSetup&, const MergePrimitive&,
+                               const QuadInterpolants*, const int32_t*, const int32_t*, const uint32_t*, unsigned) {
+    return 0;
+}
+
+bool ShadeDiffuseFillRasterQuads(DiffuseFillPath, const PixelPipelineSetup&, const TriangleInterpolants&,
+                                 const MergePrimitive&, const RasterQuad*, unsigned, uint64_t*) {
+    return false;
+}
+
+#endif
+
+}  // namespace soft9

@@ -1,0 +1,274 @@
+// The pixel pipeline's fused fill path (core/render/pixel_pipeline_diffuse_fill):
+// Gouraud-shaded diffuse color selected by stage 0 (SELECTARG1 DIFFUSE),
+// blended SRCALPHA / INVSRCALPHA or written as is into A8R8G8B8 and
+// X8R8G8B8 targets, with and without a depth test. Each case is checked
+// bit for bit against
+//   - the general pipeline (ShadeQuadsGeneral, and InterpolateQuad per quad
+//     for ShadeTriangleQuads), and
+//   - the D3D9 formulas computed here: the diffuse color saturated (fixed
+//     function's range, NaN -> 0), blended as partB2 section 12 defines
+//     SRCALPHA / INVSRCALPHA ADD, color = src * As + dst * (1 - As) per
+//     channel, alpha too, saturated, stored as round(x * 255); the X byte
+//     of X8R8G8B8 written as ones.
+// Inputs include NaN, -0, infinities and values outside 0..1, covered,
+// partly covered and uncovered quads.
+#include "api/texture_stage_state.h"
+#include "core/pixel/texture_stage_setup.h"
+#include "core/render/pixel_pipeline.h"
+#include "core/render/pixel_pipeline_diffuse_fill.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+namespace soft9 {
+namespace {
+
+constexpr unsigned kSize = 16;  // the target is kSize x kSize pixels
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+std::vector<DWORD> RenderStates(bool blend, bool depthTest) {
+    std::vector<DWORD> rs(256, 0);
+    rs[D3DRS_ZENABLE] = depthTest ? D3DZB_TRUE : D3DZB_FALSE;
+    rs[D3DRS_ZFUNC] = D3DCMP_LESS;
+    rs[D3DRS_ZWRITEENABLE] = TRUE;
+    rs[D3DRS_ALPHAFUNC] = D3DCMP_ALWAYS;
+    rs[D3DRS_ALPHABLENDENABLE] = blend ? TRUE : FALSE;
+    rs[D3DRS_SRCBLEND] = D3DBLEND_SRCALPHA;
+    rs[D3DRS_DESTBLEND] = D3DBLEND_INVSRCALPHA;
+    rs[D3DRS_BLENDOP] = D3DBLENDOP_ADD;
+    rs[D3DRS_BLENDFACTOR] = 0xFFFFFFFFu;
+    for (D3DRENDERSTATETYPE s : {D3DRS_STENCILFUNC, D3DRS_CCW_STENCILFUNC}) rs[s] = D3DCMP_ALWAYS;
+    rs[D3DRS_STENCILMASK] = rs[D3DRS_STENCILWRITEMASK] = 0xFFFFFFFFu;
+    rs[D3DRS_COLORWRITEENABLE] = 0xF;
+    return rs;
+}
+
+// A frame buffer and the pipeline setup that draws into it.
+struct Scene {
+    std::vector<uint32_t> color = std::vector<uint32_t>(kSize * kSize);
+    std::vector<float> depth = std::vector<float>(kSize * kSize, 0.5f);
+    PixelPipelineSetup setup;
+
+    Scene(D3DFORMAT format, bool blend, bool depthTest) {
+        for (unsigned i = 0; i < color.size(); ++i) color[i] = 0x01000000u * (i * 37u % 256u) + i * 0x00010203u * 7u;
+        for (unsigned i = 0; i < depth.size(); ++i) depth[i] = (i % 3 == 0) ? 0.25f : 0.75f;
+        TextureStageState stageState;
+        stageState.Reset();
+        TextureStageStateValues states = stageState.stages;
+        states[0][D3DTSS_COLOROP] = D3DTOP_SELECTARG1;
+        states[0][D3DTSS_COLORARG1] = D3DTA_DIFFUSE;
+        states[0][D3DTSS_ALPHAOP] = D3DTOP_SELECTARG1;
+        states[0][D3DTSS_ALPHAARG1] = D3DTA_DIFFUSE;
+        setup.stages = BuildTextureStageSetup(states, 0xFFFFFFFFu, 0);
+        setup.layout.activeVaryings = 1u << kVaryingDiffuse;
+        setup.clip = {0, 0, int32_t(kSize), int32_t(kSize)};
+        OutputMergerTargets targets;
+        targets.color[0] = {reinterpret_cast<uint8_t*>(color.data()), kSize * 4, kSize, kSize, format};
+        DepthStencilSurfaceView depthView{reinterpret_cast<uint8_t*>(depth.data()), kSize * 4, kSize, kSize,
+                                          D3DFMT_D32F_LOCKABLE};
+        if (depthTest) targets.depthStencil = &depthView;
+        EXPECT_TRUE(BuildOutputMergerSetup(RenderStates(blend, depthTest).data(), targets, OutputMergerDrawInputs{},
+                                           &setup.merger));
+    }
+};
+
+float Saturate(float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; }
+
+uint32_t Unorm8(float saturated) { return uint32_t(saturated * 255.0f + 0.5f); }
+
+// The pixel D3D9 stores for diffuse color (r, g, b, a) over `destination`.
+uint32_t Expected(float r, float g, float b, float a, uint32_t destination, bool blend, bool hasAlpha) {
+    const float s[4] = {Saturate(r), Saturate(g), Saturate(b), Saturate(a)};
+    const unsigned shifts[4] = {16, 8, 0, 24};
+    uint32_t out = 0;
+    for (unsigned c = 0; c < 4; ++c) {
+        uint32_t byte;
+        if (c == 3 && !hasAlpha) {
+            byte = 0xFF;
+        } else if (blend) {
+            const float d = float((destination >> shifts[c]) & 0xFFu) * (1.0f / 255.0f);
+            byte = Unorm8(Saturate(s[c] * s[3] + d * (1.0f - s[3])));
+        } else {
+            byte = Unorm8(s[c]);
+        }
+        out |= byte << shifts[c];
+    }
+    return out;
+}
+
+const float kAwkward[] = {kNaN, -0.0f, 1.5f, -0.25f, 0.5f, 1.0f, 0.0f, 0.75f, kInf, 0.125f, 2.0f, -1.0f,
+                          0.999f, 0.3f, -kInf, 0.6f, 0.0039f, 0.998f, 0.502f, 0.25f};
+constexpr unsigned kAwkwardCount = sizeof(kAwkward) / sizeof(kAwkward[0]);
+
+struct Batch {
+    std::vector<QuadInterpolants> quads;
+    std::vector<int32_t> x, y;
+    std::vector<uint32_t> coverage;
+};
+
+// Every quad of the target with awkward diffuse values and depth, coverage
+// cycling through all 16 masks.
+Batch AwkwardBatch() {
+    Batch batch;
+    unsigned n = 0;
+    for (unsigned qy = 0; qy < kSize; qy += 2) {
+        for (unsigned qx = 0; qx < kSize; qx += 2, ++n) {
+            QuadInterpolants quad{};
+            for (unsigned i = 0; i < 4; ++i) {
+                for (unsigned c = 0; c < 4; ++c)
+                    quad.varying[kVaryingDiffuse * 4 + c][i] = kAwkward[(n * 4 + i * 3 + c * 7) % kAwkwardCount];
+                quad.z[i] = (n + i) % 2 ? 0.5f : 0.125f;
+            }
+            batch.quads.push_back(quad);
+            batch.x.push_back(int32_t(qx));
+            batch.y.push_back(int32_t(qy));
+            batch.coverage.push_back(n % 16);
+        }
+    }
+    return batch;
+}
+
+struct Variant {
+    D3DFORMAT format;
+    bool blend, depthTest;
+    DiffuseFillPath path;
+};
+
+const Variant kVariants[] = {
+    {D3DFMT_A8R8G8B8, true, false, DiffuseFillPath::BlendArgb},
+    {D3DFMT_X8R8G8B8, true, false, DiffuseFillPath::BlendXrgb},
+    {D3DFMT_A8R8G8B8, false, false, DiffuseFillPath::WriteArgb},
+    {D3DFMT_X8R8G8B8, false, false, DiffuseFillPath::WriteXrgb},
+    {D3DFMT_A8R8G8B8, true, true, DiffuseFillPath::BlendArgb},
+    {D3DFMT_X8R8G8B8, false, true, DiffuseFillPath::WriteXrgb},
+};
+
+TEST(DiffuseFillPath, TakenForTheStatesItCovers) {
+    for (const Variant& v : kVariants) {
+        Scene scene(v.format, v.blend, v.depthTest);
+        EXPECT_EQ(DiffuseFillPathOf(scene.setup), v.path);
+    }
+}
+
+TEST(DiffuseFillPath, NotTakenForOtherStates) {
+    Scene alphaTest(D3DFMT_A8R8G8B8, true, false);
+    alphaTest.setup.merger.alphaTest.enabled = true;
+    EXPECT_EQ(DiffuseFillPathOf(alphaTest.setup), DiffuseFillPath::None);
+    Scene partialMask(D3DFMT_A8R8G8B8, true, false);
+    partialMask.setup.merger.targets[0].writeMask = 0x7;
+    EXPECT_EQ(DiffuseFillPathOf(partialMask.setup), DiffuseFillPath::None);
+    Scene specular(D3DFMT_A8R8G8B8, true, false);
+    specular.setup.specularEnable = true;
+    EXPECT_EQ(DiffuseFillPathOf(specular.setup), DiffuseFillPath::None);
+    Scene factor(D3DFMT_A8R8G8B8, true, false);
+    TextureStageState stageState;
+    stageState.Reset();
+    TextureStageStateValues states = stageState.stages;
+    states[0][D3DTSS_COLOROP] = D3DTOP_SELECTARG1;
+    states[0][D3DTSS_COLORARG1] = D3DTA_TFACTOR;
+    states[0][D3DTSS_ALPHAOP] = D3DTOP_SELECTARG1;
+    states[0][D3DTSS_ALPHAARG1] = D3DTA_DIFFUSE;
+    factor.setup.stages = BuildTextureStageSetup(states, 0x80808080u, 0);
+    EXPECT_EQ(DiffuseFillPathOf(factor.setup), DiffuseFillPath::None);
+}
+
+// Fused ShadeQuads against the general pipeline and the formula.
+TEST(DiffuseFillPath, InterpolatedQuadsMatchGeneralPathAndFormula) {
+    const Batch batch = AwkwardBatch();
+    for (const Variant& v : kVariants) {
+        Scene fused(v.format, v.blend, v.depthTest), general(v.format, v.blend, v.depthTest);
+        const std::vector<uint32_t> before = fused.color;
+        const std::vector<float> depthBefore = fused.depth;
+        const unsigned count = unsigned(batch.quads.size());
+        ShadeQuads(fused.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
+                   batch.coverage.data(), count);
+        ShadeQuadsGeneral(general.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
+                          batch.coverage.data(), count);
+        EXPECT_EQ(fused.color, general.color);
+        EXPECT_EQ(0, std::memcmp(fused.depth.data(), general.depth.data(), fused.depth.size() * 4));
+        for (unsigned q = 0; q < count; ++q) {
+            for (unsigned i = 0; i < 4; ++i) {
+                const unsigned px = unsigned(batch.x[q]) + (i & 1), py = unsigned(batch.y[q]) + (i >> 1);
+                const unsigned index = py * kSize + px;
+                const bool covered = (batch.coverage[q] >> i) & 1u;
+                const bool passes = !v.depthTest || batch.quads[q].z[i] < depthBefore[index];
+                const auto d = [&](unsigned c) { return batch.quads[q].varying[kVaryingDiffuse * 4 + c][i]; };
+                const uint32_t expected = covered && passes
+                                              ? Expected(d(0), d(1), d(2), d(3), before[index], v.blend,
+                                                         v.format == D3DFMT_A8R8G8B8)
+                                              : before[index];
+                EXPECT_EQ(fused.color[index], expected) << "quad " << q << " pixel " << i;
+            }
+        }
+    }
+}
+
+// A triangle's planes: ShadeTriangleQuads against InterpolateQuad + the
+// general path, with q = 1 (pre-transformed 2D) and a perspective weight.
+TEST(DiffuseFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
+    for (bool unitWeight : {true, false}) {
+        TriangleInterpolants planes{};
+        planes.originX = 3;
+        planes.originY = 5;
+        planes.z = {0.3f, 0.011f, -0.007f};
+        planes.rhw = {1.0f, 0.0f, 0.0f};
+        planes.weight = unitWeight ? AttributePlane{1.0f, 0.0f, 0.0f} : AttributePlane{0.9f, -0.031f, 0.017f};
+        planes.minimumWeight = unitWeight ? 0.5f : 0.2f;
+        planes.unitWeight = unitWeight;
+        planes.readsRhw = false;
+        const AttributePlane diffuse[4] = {
+            {0.2f, 0.07f, -0.01f}, {1.2f, -0.09f, 0.03f}, {-0.1f, 0.013f, 0.05f}, {0.6f, -0.02f, 0.041f}};
+        planes.perspectiveCount = 4;
+        for (unsigned c = 0; c < 4; ++c) {
+            planes.perspective[c] = diffuse[3 - c];  // in any order
+            planes.perspectiveComponent[c] = uint8_t(kVaryingDiffuse * 4 + 3 - c);
+        }
+        std::vector<RasterQuad> raster;
+        for (int32_t qy = 0; qy < int32_t(kSize); qy += 2)
+            for (int32_t qx = 0; qx < int32_t(kSize); qx += 2)
+                raster.push_back({qx, qy, uint32_t(1 + (qx * 3 + qy * 5) % 15)});
+        for (const Variant& v : kVariants) {
+            Scene fused(v.format, v.blend, v.depthTest), general(v.format, v.blend, v.depthTest);
+            ShadeTriangleQuads(fused.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
+            Batch batch;
+            for (const RasterQuad& quad : raster) {
+                QuadInterpolants interpolated{};
+                InterpolateQuad(planes, quad.x, quad.y, &interpolated);
+                batch.quads.push_back(interpolated);
+                batch.x.push_back(quad.x);
+                batch.y.push_back(quad.y);
+                batch.coverage.push_back(quad.coverage);
+            }
+            ShadeQuadsGeneral(general.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
+                              batch.coverage.data(), unsigned(raster.size()));
+            EXPECT_EQ(fused.color, general.color) << "unitWeight " << unitWeight;
+            EXPECT_EQ(0, std::memcmp(fused.depth.data(), general.depth.data(), fused.depth.size() * 4));
+        }
+    }
+}
+
+// Occlusion queries count the same pixels on both paths.
+TEST(DiffuseFillPath, CountsPassedPixels) {
+    const Batch batch = AwkwardBatch();
+    for (const Variant& v : kVariants) {
+        Scene fused(v.format, v.blend, v.depthTest), general(v.format, v.blend, v.depthTest);
+        std::atomic<uint64_t> fusedCount{0}, generalCount{0};
+        fused.setup.occlusionSamples = &fusedCount;
+        general.setup.occlusionSamples = &generalCount;
+        const unsigned count = unsigned(batch.quads.size());
+        ShadeQuads(fused.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
+                   batch.coverage.data(), count);
+        ShadeQuadsGeneral(general.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
+                          batch.coverage.data(), count);
+        EXPECT_EQ(fusedCount.load(), generalCount.load());
+        EXPECT_GT(fusedCount.load(), 0u);
+    }
+}
+
+}  // namespace
+}  // namespace soft9
