@@ -20,39 +20,46 @@
 
 namespace soft9 {
 
+// Pixel i of the quad at (x, y); both formats have 4 bytes per pixel.
 inline uint8_t* ArgbQuadPixel(const ColorTargetSetup& setup, unsigned x, unsigned y, unsigned i) {
-    return setup.view.data + size_t(y + QuadPixelDy(i)) * setup.view.pitch +
-           size_t(x + QuadPixelDx(i)) * setup.bytesPerPixel;
+    return setup.view.data + size_t(y + QuadPixelDy(i)) * setup.view.pitch + size_t(x + QuadPixelDx(i)) * 4;
 }
 
-// The quad's pixels (lane i: pixel i); only live pixels are read (a quad may
+// The quad's pixels (lane i: pixel i) at `row0` (its top-left pixel; the
+// second row `pitch` bytes further); only live pixels are read (a quad may
 // hang over the surface edge), the others read as 0.
-inline __m128i LoadArgbQuad(const ColorTargetSetup& setup, unsigned x, unsigned y, QuadMask live) {
+inline __m128i LoadArgbQuadAt(const uint8_t* row0, size_t pitch, QuadMask live) {
     if (live == kFullQuad) {
-        const uint8_t* row0 = ArgbQuadPixel(setup, x, y, 0);
         return _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row0)),
-                                  _mm_loadl_epi64(reinterpret_cast<const __m128i*>(row0 + setup.view.pitch)));
+                                  _mm_loadl_epi64(reinterpret_cast<const __m128i*>(row0 + pitch)));
     }
     alignas(16) uint32_t v[kQuadPixels] = {0, 0, 0, 0};
     for (unsigned i = 0; i < kQuadPixels; ++i) {
-        if ((live >> i) & 1u) std::memcpy(&v[i], ArgbQuadPixel(setup, x, y, i), 4);
+        if ((live >> i) & 1u) std::memcpy(&v[i], row0 + QuadPixelDy(i) * pitch + QuadPixelDx(i) * 4, 4);
     }
     return _mm_load_si128(reinterpret_cast<const __m128i*>(v));
 }
 
-// Writes the live pixels of `packed` (every channel).
-inline void StoreArgbQuad(const ColorTargetSetup& setup, unsigned x, unsigned y, QuadMask live, __m128i packed) {
+// Writes the live pixels of `packed` (every channel) at `row0`.
+inline void StoreArgbQuadAt(uint8_t* row0, size_t pitch, QuadMask live, __m128i packed) {
     if (live == kFullQuad) {
-        uint8_t* row0 = ArgbQuadPixel(setup, x, y, 0);
         _mm_storel_epi64(reinterpret_cast<__m128i*>(row0), packed);
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(row0 + setup.view.pitch), _mm_unpackhi_epi64(packed, packed));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(row0 + pitch), _mm_unpackhi_epi64(packed, packed));
         return;
     }
     alignas(16) uint32_t out[kQuadPixels];
     _mm_store_si128(reinterpret_cast<__m128i*>(out), packed);
     for (unsigned i = 0; i < kQuadPixels; ++i) {
-        if ((live >> i) & 1u) std::memcpy(ArgbQuadPixel(setup, x, y, i), &out[i], 4);
+        if ((live >> i) & 1u) std::memcpy(row0 + QuadPixelDy(i) * pitch + QuadPixelDx(i) * 4, &out[i], 4);
     }
+}
+
+inline __m128i LoadArgbQuad(const ColorTargetSetup& setup, unsigned x, unsigned y, QuadMask live) {
+    return LoadArgbQuadAt(ArgbQuadPixel(setup, x, y, 0), setup.view.pitch, live);
+}
+
+inline void StoreArgbQuad(const ColorTargetSetup& setup, unsigned x, unsigned y, QuadMask live, __m128i packed) {
+    StoreArgbQuadAt(ArgbQuadPixel(setup, x, y, 0), setup.view.pitch, live, packed);
 }
 
 // saturate(x): x > 0 ? (x < 1 ? x : 1) : 0 (NaN -> 0, -0 -> +0), quad_simd.h.

@@ -178,4 +178,59 @@ void InterpolateQuad(const TriangleInterpolants& planes, int32_t quadX, int32_t 
     }
 }
 
+void InterpolateQuads(const TriangleInterpolants& planes, const int32_t* quadX, const int32_t* quadY, unsigned count,
+                      QuadInterpolants* out) {
+#if defined(__SSE2__)
+    // Plane by plane over a chunk of quads: each plane's three values are
+    // broadcast once per chunk instead of once per quad; every value is
+    // InterpolateQuad's, (atOrigin + ddx * x) + ddy * y, (v * q) / q as
+    // v * (1 / q) with q clamped below by minimumWeight (q > min ? q : min
+    // is MAXPS(q, min)).
+    constexpr unsigned kChunk = 64;
+    __m128 x[kChunk], y[kChunk], inverseQ[kChunk];
+    const __m128 stepX = _mm_setr_ps(0.0f, 1.0f, 0.0f, 1.0f), stepY = _mm_setr_ps(0.0f, 0.0f, 1.0f, 1.0f);
+    for (unsigned first = 0; first < count; first += kChunk) {
+        const unsigned n = count - first < kChunk ? count - first : kChunk;
+        QuadInterpolants* const quads = out + first;
+        for (unsigned q = 0; q < n; ++q) {
+            // dx + 0 is dx bit for bit (a converted integer is never -0).
+            x[q] = _mm_add_ps(_mm_set1_ps(static_cast<float>(quadX[first + q] - planes.originX)), stepX);
+            y[q] = _mm_add_ps(_mm_set1_ps(static_cast<float>(quadY[first + q] - planes.originY)), stepY);
+        }
+        const auto evaluate = [&](const AttributePlane& plane, auto&& store) {
+            const __m128 atOrigin = _mm_set1_ps(plane.atOrigin), ddx = _mm_set1_ps(plane.ddx);
+            const __m128 ddy = _mm_set1_ps(plane.ddy);
+            for (unsigned q = 0; q < n; ++q)
+                store(q, _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x[q])), _mm_mul_ps(ddy, y[q])));
+        };
+        evaluate(planes.z, [&](unsigned q, __m128 v) { _mm_storeu_ps(quads[q].z, v); });
+        if (planes.readsRhw) evaluate(planes.rhw, [&](unsigned q, __m128 v) { _mm_storeu_ps(quads[q].rhw, v); });
+        const unsigned perspectiveCount = planes.perspectiveCount;
+        if (planes.unitWeight) {
+            for (unsigned j = 0; j < perspectiveCount; ++j) {
+                const unsigned row = planes.perspectiveComponent[j];
+                evaluate(planes.perspective[j], [&](unsigned q, __m128 v) { _mm_storeu_ps(quads[q].varying[row], v); });
+            }
+        } else if (perspectiveCount != 0) {
+            const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
+            evaluate(planes.weight,
+                     [&](unsigned q, __m128 v) { inverseQ[q] = _mm_div_ps(one, _mm_max_ps(v, minimumWeight)); });
+            for (unsigned j = 0; j < perspectiveCount; ++j) {
+                const unsigned row = planes.perspectiveComponent[j];
+                evaluate(planes.perspective[j], [&](unsigned q, __m128 v) {
+                    _mm_storeu_ps(quads[q].varying[row], _mm_mul_ps(v, inverseQ[q]));
+                });
+            }
+        }
+        for (unsigned j = 0; j < planes.constantCount; ++j) {
+            const __m128 value = _mm_set1_ps(planes.constant[j]);
+            const unsigned row = planes.constantComponent[j];
+            for (unsigned q = 0; q < n; ++q) _mm_storeu_ps(quads[q].varying[row], value);
+        }
+    }
+#else
+    for (unsigned q = 0; q < count; ++q) InterpolateQuad(planes, quadX[q], quadY[q], &out[q]);
+#endif
+}
+
 }  // namespace soft9

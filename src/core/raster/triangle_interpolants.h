@@ -94,4 +94,9 @@ void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v
 // (quadX, quadY).
 void InterpolateQuad(const TriangleInterpolants& planes, int32_t quadX, int32_t quadY, QuadInterpolants* out);
 
+// InterpolateQuad for `count` quads (top-left pixels quadX[q], quadY[q]),
+// the same values, evaluated plane by plane over the batch.
+void InterpolateQuads(const TriangleInterpolants& planes, const int32_t* quadX, const int32_t* quadY, unsigned count,
+                      QuadInterpolants* out);
+
 }  // namespace soft9

@@ -217,11 +217,11 @@ void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpola
         const unsigned n = std::min(kRasterQuadBatch, count - first);
         for (unsigned i = 0; i < n; ++i) {
             const RasterQuad& quad = quads[first + i];
-            InterpolateQuad(planes, quad.x, quad.y, &interpolated[i]);
             xs[i] = quad.x;
             ys[i] = quad.y;
             coverage[i] = quad.coverage;
         }
+        InterpolateQuads(planes, xs, ys, n, interpolated);
         ShadeQuads(setup, primitive, interpolated, xs, ys, coverage, n);
     }
 }

@@ -41,14 +41,15 @@ template <bool HasAlpha, bool Blend>
                                                         __m128 a) {
     live = DepthStencilQuad(merger.depthStencil, x, y, live, z, primitive.depthOffset, primitive.counterClockwise);
     if (!live) return 0;
-    const ColorTargetSetup& target = merger.targets[0];
+    const ColorTargetView& target = merger.targets[0].view;
+    uint8_t* const row0 = target.data + size_t(y) * target.pitch + size_t(x) * 4;
     __m128i packed;
     if constexpr (Blend) {
-        packed = BlendSourceAlphaOverLanes<HasAlpha>(LoadArgbQuad(target, x, y, live), r, g, b, a);
+        packed = BlendSourceAlphaOverLanes<HasAlpha>(LoadArgbQuadAt(row0, target.pitch, live), r, g, b, a);
     } else {
         packed = PackSaturatedArgb<HasAlpha>(r, g, b, a);
     }
-    StoreArgbQuad(target, x, y, live, packed);
+    StoreArgbQuadAt(row0, target.pitch, live, packed);
     return live;
 }
 
@@ -74,14 +75,15 @@ uint64_t ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& p
 }
 
 // A plane's values at the four pixels, (atOrigin + ddx * x) + ddy * y as
-// InterpolateQuad's EvaluateInto computes them.
+// InterpolateQuad's EvaluateInto computes them; ddy * y is the same for
+// every quad of a row (Row), so it is computed when the row changes.
 struct PlaneLanes {
-    __m128 atOrigin, ddx, ddy;
+    __m128 atOrigin, ddx, ddy, row;
     explicit PlaneLanes(const AttributePlane& plane)
-        : atOrigin(_mm_set1_ps(plane.atOrigin)), ddx(_mm_set1_ps(plane.ddx)), ddy(_mm_set1_ps(plane.ddy)) {}
-    __m128 At(__m128 x, __m128 y) const {
-        return _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x)), _mm_mul_ps(ddy, y));
-    }
+        : atOrigin(_mm_set1_ps(plane.atOrigin)), ddx(_mm_set1_ps(plane.ddx)), ddy(_mm_set1_ps(plane.ddy)),
+          row(_mm_setzero_ps()) {}
+    void Row(__m128 y) { row = _mm_mul_ps(ddy, y); }
+    __m128 At(__m128 x) const { return _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x)), row); }
 };
 
 template <bool HasAlpha, bool Blend, bool UnitWeight>
@@ -90,27 +92,39 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
                               const RasterQuad* quads, unsigned count) {
     const bool counting = setup.occlusionSamples != nullptr;
     const bool readsZ = setup.merger.depthStencil.run != nullptr;
-    const PlaneLanes z(planes.z), weight(planes.weight);
-    const PlaneLanes r(*diffuse[0]), g(*diffuse[1]), b(*diffuse[2]), a(*diffuse[3]);
+    PlaneLanes z(planes.z), weight(planes.weight);
+    PlaneLanes r(*diffuse[0]), g(*diffuse[1]), b(*diffuse[2]), a(*diffuse[3]);
     const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
     // Pixel i of a quad is (x + (i & 1), y + (i >> 1)): dx + 0 is dx bit for
     // bit (a converted integer is never -0), so these are InterpolateQuad's
     // {dx, dx + 1, dx, dx + 1} and {dy, dy, dy + 1, dy + 1}.
     const __m128 stepX = _mm_setr_ps(0.0f, 1.0f, 0.0f, 1.0f), stepY = _mm_setr_ps(0.0f, 0.0f, 1.0f, 1.0f);
     uint64_t passed = 0;
+    bool haveRow = false;
+    int32_t rowY = 0;
     for (unsigned q = 0; q < count; ++q) {
         const RasterQuad& quad = quads[q];
         const QuadMask live = quad.coverage & kFullQuad;
         if (!live) continue;
+        if (!haveRow || quad.y != rowY) {
+            haveRow = true;
+            rowY = quad.y;
+            const __m128 y = _mm_add_ps(_mm_set1_ps(static_cast<float>(quad.y - planes.originY)), stepY);
+            r.Row(y);
+            g.Row(y);
+            b.Row(y);
+            a.Row(y);
+            if (readsZ) z.Row(y);
+            if constexpr (!UnitWeight) weight.Row(y);
+        }
         const __m128 x = _mm_add_ps(_mm_set1_ps(static_cast<float>(quad.x - planes.originX)), stepX);
-        const __m128 y = _mm_add_ps(_mm_set1_ps(static_cast<float>(quad.y - planes.originY)), stepY);
         alignas(16) float depth[kQuadPixels];
-        if (readsZ) _mm_store_ps(depth, z.At(x, y));
-        __m128 vr = r.At(x, y), vg = g.At(x, y), vb = b.At(x, y), va = a.At(x, y);
+        if (readsZ) _mm_store_ps(depth, z.At(x));
+        __m128 vr = r.At(x), vg = g.At(x), vb = b.At(x), va = a.At(x);
         if constexpr (!UnitWeight) {
             // InterpolatePerspective: q clamped to minimumWeight (q > min ?
             // q : min is MAXPS(q, min)), then v * (1 / q).
-            const __m128 inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x, y), minimumWeight));
+            const __m128 inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x), minimumWeight));
             vr = _mm_mul_ps(vr, inverseQ);
             vg = _mm_mul_ps(vg, inverseQ);
             vb = _mm_mul_ps(vb, inverseQ);
