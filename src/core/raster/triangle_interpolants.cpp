@@ -1,6 +1,7 @@
 #include "core/raster/triangle_interpolants.h"
 
 #include <cmath>
+#include <cstddef>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -140,9 +141,14 @@ void InterpolatePerspective(const TriangleInterpolants& planes, const Quad4& pix
 #if defined(__SSE2__)
 using Lanes = __m128;
 inline Lanes LoadLanes(const Quad4& values) { return _mm_loadu_ps(values.v); }
+static_assert(offsetof(AttributePlane, ddx) == offsetof(AttributePlane, atOrigin) + sizeof(float),
+              "EvaluateInto loads atOrigin and ddx together");
 inline void EvaluateInto(const AttributePlane& plane, Lanes x, Lanes y, float* out) {
-    const __m128 value = _mm_add_ps(_mm_add_ps(_mm_set1_ps(plane.atOrigin), _mm_mul_ps(_mm_set1_ps(plane.ddx), x)),
-                                    _mm_mul_ps(_mm_set1_ps(plane.ddy), y));
+    // atOrigin and ddx in one 8-byte load, each broadcast by one shuffle.
+    const __m128i pair = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&plane.atOrigin));
+    const __m128 atOrigin = _mm_castsi128_ps(_mm_shuffle_epi32(pair, 0x00));
+    const __m128 ddx = _mm_castsi128_ps(_mm_shuffle_epi32(pair, 0x55));
+    const __m128 value = _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x)), _mm_mul_ps(_mm_set1_ps(plane.ddy), y));
     _mm_storeu_ps(out, value);
 }
 #else
@@ -159,7 +165,14 @@ void InterpolateQuad(const TriangleInterpolants& planes, int32_t quadX, int32_t 
     const float dx = static_cast<float>(quadX - planes.originX), dy = static_cast<float>(quadY - planes.originY);
     const Quad4 pixelX{{dx, dx + 1.0f, dx, dx + 1.0f}};
     const Quad4 pixelY{{dy, dy, dy + 1.0f, dy + 1.0f}};
+#if defined(__SSE2__)
+    // The same lanes as pixelX and pixelY: dx + 0 is dx bit for bit (a
+    // converted integer is never -0).
+    const Lanes x = _mm_add_ps(_mm_set1_ps(dx), _mm_setr_ps(0.0f, 1.0f, 0.0f, 1.0f));
+    const Lanes y = _mm_add_ps(_mm_set1_ps(dy), _mm_setr_ps(0.0f, 0.0f, 1.0f, 1.0f));
+#else
     const Lanes x = LoadLanes(pixelX), y = LoadLanes(pixelY);
+#endif
     EvaluateInto(planes.z, x, y, out->z);
     if (planes.readsRhw) EvaluateInto(planes.rhw, x, y, out->rhw);
     if (planes.unitWeight) {

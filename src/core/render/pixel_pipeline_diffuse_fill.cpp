@@ -34,13 +34,15 @@ namespace {
 
 // The merger's steps after the pixel stage for one quad whose saturated
 // diffuse color is r, g, b, a: depth/stencil, then the blend or the store.
-template <bool HasAlpha, bool Blend>
+template <bool HasAlpha, bool Blend, bool Tests>
 [[gnu::always_inline]] inline QuadMask MergeDiffuseQuad(const OutputMergerSetup& merger,
                                                         const MergePrimitive& primitive, unsigned x, unsigned y,
                                                         QuadMask live, const float* z, __m128 r, __m128 g, __m128 b,
                                                         __m128 a) {
-    live = DepthStencilQuad(merger.depthStencil, x, y, live, z, primitive.depthOffset, primitive.counterClockwise);
-    if (!live) return 0;
+    if constexpr (Tests) {
+        live = DepthStencilQuad(merger.depthStencil, x, y, live, z, primitive.depthOffset, primitive.counterClockwise);
+        if (!live) return 0;
+    }
     const ColorTargetView& target = merger.targets[0].view;
     uint8_t* const row0 = target.data + size_t(y) * target.pitch + size_t(x) * 4;
     __m128i packed;
@@ -53,19 +55,26 @@ template <bool HasAlpha, bool Blend>
     return live;
 }
 
+// Whether the loops need their per-quad depth/stencil test and counting.
+bool NeedsTests(const PixelPipelineSetup& setup) {
+    return setup.merger.depthStencil.run != nullptr || setup.occlusionSamples != nullptr;
+}
+
 inline unsigned CountPixels(QuadMask mask) { return unsigned(__builtin_popcount(mask)); }
 
-template <bool HasAlpha, bool Blend>
+// Tests: a depth/stencil test runs or an occlusion query counts (false:
+// neither, and the loop has no per-quad branch for them).
+template <bool HasAlpha, bool Blend, bool Tests>
 uint64_t ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primitive,
                         const QuadInterpolants* quads, const int32_t* quadX, const int32_t* quadY,
                         const uint32_t* coverage, unsigned count) {
-    const bool counting = setup.occlusionSamples != nullptr;
+    const bool counting = Tests && setup.occlusionSamples != nullptr;
     uint64_t passed = 0;
     for (unsigned q = 0; q < count; ++q) {
         const QuadMask live = coverage[q] & kFullQuad;
         if (!live) continue;
         const float(*diffuse)[4] = quads[q].varying + kVaryingDiffuse * 4;
-        const QuadMask written = MergeDiffuseQuad<HasAlpha, Blend>(
+        const QuadMask written = MergeDiffuseQuad<HasAlpha, Blend, Tests>(
             setup.merger, primitive, unsigned(quadX[q]), unsigned(quadY[q]), live, quads[q].z,
             SaturateLanes(_mm_loadu_ps(diffuse[0])), SaturateLanes(_mm_loadu_ps(diffuse[1])),
             SaturateLanes(_mm_loadu_ps(diffuse[2])), SaturateLanes(_mm_loadu_ps(diffuse[3])));
@@ -86,12 +95,12 @@ struct PlaneLanes {
     __m128 At(__m128 x) const { return _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x)), row); }
 };
 
-template <bool HasAlpha, bool Blend, bool UnitWeight>
+template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests>
 uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                               const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                               const RasterQuad* quads, unsigned count) {
-    const bool counting = setup.occlusionSamples != nullptr;
-    const bool readsZ = setup.merger.depthStencil.run != nullptr;
+    const bool counting = Tests && setup.occlusionSamples != nullptr;
+    const bool readsZ = Tests && setup.merger.depthStencil.run != nullptr;
     PlaneLanes z(planes.z), weight(planes.weight);
     PlaneLanes r(*diffuse[0]), g(*diffuse[1]), b(*diffuse[2]), a(*diffuse[3]);
     const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
@@ -131,7 +140,7 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
             va = _mm_mul_ps(va, inverseQ);
         }
         const QuadMask written =
-            MergeDiffuseQuad<HasAlpha, Blend>(setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live,
+            MergeDiffuseQuad<HasAlpha, Blend, Tests>(setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live,
                                               depth, SaturateLanes(vr), SaturateLanes(vg), SaturateLanes(vb),
                                               SaturateLanes(va));
         if (counting) passed += CountPixels(written);
@@ -140,12 +149,25 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
 }
 
 template <bool HasAlpha, bool Blend>
+uint64_t ShadeQuadsTested(const PixelPipelineSetup& setup, const MergePrimitive& primitive,
+                          const QuadInterpolants* quads, const int32_t* quadX, const int32_t* quadY,
+                          const uint32_t* coverage, unsigned count) {
+    return NeedsTests(setup)
+               ? ShadeQuadsWith<HasAlpha, Blend, true>(setup, primitive, quads, quadX, quadY, coverage, count)
+               : ShadeQuadsWith<HasAlpha, Blend, false>(setup, primitive, quads, quadX, quadY, coverage, count);
+}
+
+template <bool HasAlpha, bool Blend>
 uint64_t ShadeRasterQuadsWeighted(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                                   const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                                   const RasterQuad* quads, unsigned count) {
-    return planes.unitWeight
-               ? ShadeRasterQuadsWith<HasAlpha, Blend, true>(setup, planes, primitive, diffuse, quads, count)
-               : ShadeRasterQuadsWith<HasAlpha, Blend, false>(setup, planes, primitive, diffuse, quads, count);
+    const bool tests = NeedsTests(setup);
+    if (planes.unitWeight) {
+        return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, true, true>(setup, planes, primitive, diffuse, quads, count)
+                     : ShadeRasterQuadsWith<HasAlpha, Blend, true, false>(setup, planes, primitive, diffuse, quads, count);
+    }
+    return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, false, true>(setup, planes, primitive, diffuse, quads, count)
+                 : ShadeRasterQuadsWith<HasAlpha, Blend, false, false>(setup, planes, primitive, diffuse, quads, count);
 }
 
 }  // namespace
@@ -155,13 +177,13 @@ uint64_t ShadeDiffuseFillQuads(DiffuseFillPath path, const PixelPipelineSetup& s
                                const int32_t* quadY, const uint32_t* coverage, unsigned count) {
     switch (path) {
         case DiffuseFillPath::BlendArgb:
-            return ShadeQuadsWith<true, true>(setup, primitive, quads, quadX, quadY, coverage, count);
+            return ShadeQuadsTested<true, true>(setup, primitive, quads, quadX, quadY, coverage, count);
         case DiffuseFillPath::BlendXrgb:
-            return ShadeQuadsWith<false, true>(setup, primitive, quads, quadX, quadY, coverage, count);
+            return ShadeQuadsTested<false, true>(setup, primitive, quads, quadX, quadY, coverage, count);
         case DiffuseFillPath::WriteArgb:
-            return ShadeQuadsWith<true, false>(setup, primitive, quads, quadX, quadY, coverage, count);
+            return ShadeQuadsTested<true, false>(setup, primitive, quads, quadX, quadY, coverage, count);
         case DiffuseFillPath::WriteXrgb:
-            return ShadeQuadsWith<false, false>(setup, primitive, quads, quadX, quadY, coverage, count);
+            return ShadeQuadsTested<false, false>(setup, primitive, quads, quadX, quadY, coverage, count);
         case DiffuseFillPath::None: break;
     }
     return 0;
