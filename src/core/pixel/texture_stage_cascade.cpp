@@ -111,73 +111,98 @@ __attribute__((noinline)) void RunGeneralOperation(D3DTEXTUREOP op, uint8_t read
     ApplyTextureOp(op, inputs, first, end, result);
 }
 
-// One operation (the color one on channels 0..2, or the alpha one on 3).
-inline __attribute__((always_inline)) void RunOperation(D3DTEXTUREOP op, uint8_t reads, int8_t selects,
-                                                        bool modulates, const StageArgument (&arguments)[3],
-                                                        BlendAlphaSource blendAlpha, const TextureStage& stage,
-                                                        unsigned s, const TextureStageSetup& setup,
-                                                        const CascadeRegisters& registers, unsigned first,
-                                                        unsigned end, StageColors& result) {
-    if (selects >= 0) {
-        SelectChannels(*SourceColors(arguments[selects], s, registers), first, end, result);
-        return;
+}  // namespace
+
+PreparedTextureStageCascade::PreparedTextureStageCascade(const TextureStageSetup& setup,
+                                                         const TextureStageQuadInputs& inputs)
+    : setup_(setup), inputs_(inputs) {
+    // CURRENT at stage 0 is the diffuse color; stage results alternate
+    // between two buffers, so CURRENT is never copied.
+    const StageColors* current = inputs_.diffuse;
+    unsigned next = 0;
+    const CascadeRegisters registers{inputs_, nullptr, &temp_};
+    const auto resolve = [&](int8_t selects, bool modulates, const StageArgument (&arguments)[3], unsigned s) {
+        Operation operation;
+        const CascadeRegisters at{registers.inputs, current, registers.temp};
+        if (selects >= 0) {
+            operation.kind = Kind::Select;
+            operation.x1 = SourceColors(arguments[selects], s, at);
+        } else if (modulates) {
+            operation.kind = Kind::Modulate;
+            operation.x1 = SourceColors(arguments[1], s, at);
+            operation.x2 = SourceColors(arguments[2], s, at);
+        }
+        return operation;
+    };
+    for (unsigned s = 0; s < setup.stageCount; ++s) {
+        const TextureStage& stage = setup.stages[s];
+        if (stage.bump) continue;  // perturbs the next stage's sampling only
+        Step& step = steps_[stepCount_++];
+        step.stage = s;
+        step.current = current;
+        step.result = &results_[next];
+        step.color = resolve(stage.colorSelects, stage.colorModulates, stage.colorArgument, s);
+        step.dotProduct = stage.colorOp == D3DTOP_DOTPRODUCT3;
+        if (!step.dotProduct) step.alpha = resolve(stage.alphaSelects, stage.alphaModulates, stage.alphaArgument, s);
+        step.toTemp = stage.resultToTemp;
+        if (!step.toTemp) {
+            current = step.result;
+            next ^= 1;
+        }
     }
-    if (modulates) {
+    output_ = current;
+}
+
+namespace {
+
+// One resolved operation on channels [first, end): the shortcuts of
+// RunOperation with their sources looked up already.
+template <typename Operation>
+inline __attribute__((always_inline)) void RunResolved(const Operation& operation, unsigned first, unsigned end,
+                                                       StageColors& result) {
+    if (operation.kind == decltype(operation.kind)::Modulate) {
         // MODULATE of unmodified arguments: ApplyTextureOp's x1 * x2, saturated.
-        const StageColors& x1 = *SourceColors(arguments[1], s, registers);
-        const StageColors& x2 = *SourceColors(arguments[2], s, registers);
-        for (unsigned c = first; c < end; ++c) MultiplyClampUnitFour(x1.Channel(c), x2.Channel(c), result.Channel(c));
-        return;
+        for (unsigned c = first; c < end; ++c)
+            MultiplyClampUnitFour(operation.x1->Channel(c), operation.x2->Channel(c), result.Channel(c));
+    } else {
+        SelectChannels(*operation.x1, first, end, result);
     }
-    RunGeneralOperation(op, reads, arguments, blendAlpha, stage, s, setup, registers, first, end, result);
 }
 
 }  // namespace
 
-void RunTextureStageCascade(const TextureStageSetup& setup, const TextureStageQuadInputs& inputs,
-                            StageColors& color) {
-    // TEMP starts as (0, 0, 0, 0); only read when some stage uses it.
-    StageColors temp;
-    if (setup.usesTemp) temp = BroadcastStageColor(0.0f, 0.0f, 0.0f, 0.0f);
-    // CURRENT at stage 0 is the diffuse color; stage results alternate
-    // between two buffers, so CURRENT is never copied.
-    StageColors results[2];
-    unsigned next = 0;
-    CascadeRegisters registers{inputs, inputs.diffuse, &temp};
-
-    if (setup.singleSelection) {
-        const TextureStage& stage = setup.stages[0];
-        const StageColors& rgb = *SourceColors(stage.colorArgument[stage.colorSelects], 0, registers);
-        const StageColors& alpha = *SourceColors(stage.alphaArgument[stage.alphaSelects], 0, registers);
-        ClampUnitFour(rgb.r, color.r);
-        ClampUnitFour(rgb.g, color.g);
-        ClampUnitFour(rgb.b, color.b);
-        ClampUnitFour(alpha.a, color.a);
-        return;
-    }
-
-    for (unsigned s = 0; s < setup.stageCount; ++s) {
-        const TextureStage& stage = setup.stages[s];
-        if (stage.bump) continue;  // perturbs the next stage's sampling only
-
-        StageColors& result = results[next];
-        RunOperation(stage.colorOp, stage.colorReads, stage.colorSelects, stage.colorModulates, stage.colorArgument,
-                     stage.colorBlendAlpha, stage, s, setup, registers, 0, 3, result);
-        if (stage.colorOp == D3DTOP_DOTPRODUCT3) {
+const StageColors& PreparedTextureStageCascade::Run() {
+    // TEMP starts as (0, 0, 0, 0) at every pixel; only read when some stage uses it.
+    if (setup_.usesTemp) temp_ = BroadcastStageColor(0.0f, 0.0f, 0.0f, 0.0f);
+    for (unsigned i = 0; i < stepCount_; ++i) {
+        const Step& step = steps_[i];
+        const TextureStage& stage = setup_.stages[step.stage];
+        StageColors& result = *step.result;
+        const CascadeRegisters registers{inputs_, step.current, &temp_};
+        if (step.color.kind != Kind::General) {
+            RunResolved(step.color, 0, 3, result);
+        } else {
+            RunGeneralOperation(stage.colorOp, stage.colorReads, stage.colorArgument, stage.colorBlendAlpha, stage,
+                                step.stage, setup_, registers, 0, 3, result);
+        }
+        if (step.dotProduct) {
             // "replicate the sum to all color channels, including alpha"
             std::copy(result.r, result.r + kLanes, result.a);
+        } else if (step.alpha.kind != Kind::General) {
+            RunResolved(step.alpha, 3, 4, result);
         } else {
-            RunOperation(stage.alphaOp, stage.alphaReads, stage.alphaSelects, stage.alphaModulates,
-                         stage.alphaArgument, stage.alphaBlendAlpha, stage, s, setup, registers, 3, 4, result);
+            RunGeneralOperation(stage.alphaOp, stage.alphaReads, stage.alphaArgument, stage.alphaBlendAlpha, stage,
+                                step.stage, setup_, registers, 3, 4, result);
         }
-        if (stage.resultToTemp) {
-            temp = result;
-        } else {
-            registers.current = &result;
-            next ^= 1;
-        }
+        if (step.toTemp) temp_ = result;
     }
-    color = *registers.current;
+    return *output_;
+}
+
+void RunTextureStageCascade(const TextureStageSetup& setup, const TextureStageQuadInputs& inputs,
+                            StageColors& color) {
+    PreparedTextureStageCascade cascade(setup, inputs);
+    color = cascade.Run();
 }
 
 const StageColors* SelectedStageSource(const TextureStageSetup& setup, const TextureStageQuadInputs& inputs,

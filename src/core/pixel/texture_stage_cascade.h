@@ -37,6 +37,46 @@ struct TextureStageQuadInputs {
 void RunTextureStageCascade(const TextureStageSetup& setup, const TextureStageQuadInputs& inputs,
                             StageColors& color);
 
+// The cascade resolved once for inputs that stay at the same addresses (a
+// batch of quads): which buffer every stage reads and writes, and the
+// sources of the SELECTARG and MODULATE shortcuts, so each quad runs the
+// operations only. Run() gives RunTextureStageCascade's color (the same
+// operations, so the same bits) and returns where it lies (the inputs or
+// this object's buffers), valid until the next Run(). Holds pointers into
+// itself: not copyable.
+class PreparedTextureStageCascade {
+public:
+    PreparedTextureStageCascade(const TextureStageSetup& setup, const TextureStageQuadInputs& inputs);
+    PreparedTextureStageCascade(const PreparedTextureStageCascade&) = delete;
+    PreparedTextureStageCascade& operator=(const PreparedTextureStageCascade&) = delete;
+
+    const StageColors& Run();
+
+private:
+    enum class Kind : uint8_t { Select, Modulate, General };
+    // One operation of a stage (color: channels 0..2, alpha: channel 3).
+    struct Operation {
+        Kind kind = Kind::General;
+        const StageColors* x1 = nullptr;  // Select: the source; Modulate: Arg1
+        const StageColors* x2 = nullptr;  // Modulate: Arg2
+    };
+    struct Step {
+        unsigned stage = 0;
+        Operation color, alpha;
+        bool dotProduct = false;  // DOTPRODUCT3: alpha takes the color result
+        bool toTemp = false;      // RESULTARG TEMP: the result is copied into temp_
+        StageColors* result = nullptr;
+        const StageColors* current = nullptr;  // CURRENT when the stage runs
+    };
+    const TextureStageSetup& setup_;
+    const TextureStageQuadInputs inputs_;
+    StageColors results_[2];
+    StageColors temp_;
+    Step steps_[kTextureStageCount];
+    unsigned stepCount_ = 0;
+    const StageColors* output_ = nullptr;  // CURRENT after the last stage
+};
+
 // For a setup whose cascade is one plain selection (singleSelection): the
 // colors its color operation (alpha false) or alpha operation (alpha true)
 // selects, among `inputs` and the setup's constants. Their r, g, b

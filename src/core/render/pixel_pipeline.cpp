@@ -5,6 +5,10 @@
 
 #include <algorithm>
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
 namespace soft9 {
 
 namespace {
@@ -18,9 +22,49 @@ void ColorsFromVarying(const QuadInterpolants& quad, unsigned slot, StageColors*
     SaturateFour(quad.varying[slot * 4 + 3], out->a);
 }
 
+// Four floats, in one register where there is SSE2 (std::copy of four
+// becomes a memcpy call).
+inline void CopyFour(const float* in, float* out) {
+#if defined(__SSE2__)
+    _mm_storeu_ps(out, _mm_loadu_ps(in));
+#else
+    for (unsigned i = 0; i < 4; ++i) out[i] = in[i];
+#endif
+}
+
+// The sampler's texels (one Float4 per pixel) as the cascade's channels:
+// a 4x4 transpose, moves only.
+void TexelsToStageColors(const Float4 (&texels)[4], StageColors* out) {
+    static_assert(sizeof(Float4) == 4 * sizeof(float), "Float4 is four packed floats");
+#if defined(__SSE2__)
+    __m128 row0 = _mm_loadu_ps(&texels[0].r), row1 = _mm_loadu_ps(&texels[1].r);
+    __m128 row2 = _mm_loadu_ps(&texels[2].r), row3 = _mm_loadu_ps(&texels[3].r);
+    _MM_TRANSPOSE4_PS(row0, row1, row2, row3);
+    _mm_storeu_ps(out->r, row0);
+    _mm_storeu_ps(out->g, row1);
+    _mm_storeu_ps(out->b, row2);
+    _mm_storeu_ps(out->a, row3);
+#else
+    for (unsigned i = 0; i < 4; ++i) {
+        out->r[i] = texels[i].r;
+        out->g[i] = texels[i].g;
+        out->b[i] = texels[i].b;
+        out->a[i] = texels[i].a;
+    }
+#endif
+}
+
 void SampleStage(const StageSampling& sampling, const QuadInterpolants& quad, unsigned stage,
                  const StageColors* perturbingTexel, const BumpEnvironment* bump, StageColors* out) {
     const unsigned slot = kVaryingTexCoord0 + stage;
+    Float4 texels[4];
+    if (!sampling.projected && !perturbingTexel) {
+        // The coordinates as interpolated: straight from the quad's rows.
+        SampleQuad(sampling.sampler, quad.varying[slot * 4 + 0], quad.varying[slot * 4 + 1],
+                   quad.varying[slot * 4 + 2], texels);
+        TexelsToStageColors(texels, out);
+        return;
+    }
     float u[4], v[4], w[4];
     for (unsigned i = 0; i < 4; ++i) {
         u[i] = quad.varying[slot * 4 + 0][i];
@@ -37,14 +81,8 @@ void SampleStage(const StageSampling& sampling, const QuadInterpolants& quad, un
         }
     }
     if (perturbingTexel) PerturbBumpCoordinates(*bump, *perturbingTexel, u, v);
-    Float4 texels[4];
     SampleQuad(sampling.sampler, u, v, w, texels);
-    for (unsigned i = 0; i < 4; ++i) {
-        out->r[i] = texels[i].r;
-        out->g[i] = texels[i].g;
-        out->b[i] = texels[i].b;
-        out->a[i] = texels[i].a;
-    }
+    TexelsToStageColors(texels, out);
 }
 
 // The fragments of a quad before the pixel stage's color: position,
@@ -119,6 +157,8 @@ void ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primi
     const bool plainSelection = stages.singleSelection && !setup.specularEnable;
     const StageColors* selectedColor = plainSelection ? SelectedStageSource(stages, inputs, false) : nullptr;
     const StageColors* selectedAlpha = plainSelection ? SelectedStageSource(stages, inputs, true) : nullptr;
+    // The cascade resolved once for the batch (its inputs stay put).
+    PreparedTextureStageCascade cascade(stages, inputs);
     for (unsigned q = 0; q < count; ++q) {
         const QuadInterpolants& quad = quads[q];
         ColorsFromVarying(quad, kVaryingDiffuse, &diffuse);
@@ -142,14 +182,16 @@ void ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primi
             ClampUnitFour(selectedColor->b, out.b);
             ClampUnitFour(selectedAlpha->a, out.a);
         } else {
-            RunTextureStageCascade(stages, inputs, color);
-            if (setup.specularEnable) AddSpecularColor(specular, color);
-            for (unsigned i = 0; i < 4; ++i) {
-                out.r[i] = color.r[i];
-                out.g[i] = color.g[i];
-                out.b[i] = color.b[i];
-                out.a[i] = color.a[i];
+            const StageColors* result = &cascade.Run();
+            if (setup.specularEnable) {
+                color = *result;
+                AddSpecularColor(specular, color);
+                result = &color;
             }
+            CopyFour(result->r, out.r);
+            CopyFour(result->g, out.g);
+            CopyFour(result->b, out.b);
+            CopyFour(result->a, out.a);
         }
         // Fixed function writes the same color to every render target.
         for (unsigned t = 1; t < setup.merger.targetCount; ++t) fragments.color[t] = fragments.color[0];
