@@ -109,6 +109,20 @@ public:
         }
     }
 
+    // Emit(x, y, 15) for x = from, from + 2, ... below `to`: the count in a
+    // local, which the stores into batch_ cannot alias.
+    void EmitFull(int32_t from, int32_t to, int32_t y) {
+        unsigned count = count_;
+        for (int32_t x = from; x < to; x += 2) {
+            batch_[count++] = {x, y, 15u};
+            if (count == kRasterQuadBatch) {
+                sink_(static_cast<const RasterQuad*>(batch_), count);
+                count = 0;
+            }
+        }
+        count_ = count;
+    }
+
 private:
     QuadSink& sink_;
     RasterQuad batch_[kRasterQuadBatch];
@@ -151,7 +165,10 @@ void RasterizeTriangleBySpans(const TriangleEdges& triangle, const RasterRect& a
             const uint32_t coverage = rowBits(quadX, top) | rowBits(quadX, bottom) << 2;
             if (coverage != 0) out.Emit(quadX, quadY, coverage);  // 0: between two rows' spans of a sliver
         }
-        for (; quadX < fullTo; quadX += 2) out.Emit(quadX, quadY, 15u);
+        if (quadX < fullTo) {
+            out.EmitFull(quadX, fullTo, quadY);
+            quadX = fullTo;
+        }
         for (; quadX < to; quadX += 2) {
             const uint32_t coverage = rowBits(quadX, top) | rowBits(quadX, bottom) << 2;
             if (coverage != 0) out.Emit(quadX, quadY, coverage);
