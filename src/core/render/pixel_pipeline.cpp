@@ -1,6 +1,7 @@
 #include "core/render/pixel_pipeline.h"
 
 #include "core/render/pixel_pipeline_diffuse_fill.h"
+#include "core/render/pixel_pipeline_texture_fill.h"
 #include "core/raster/quad_simd.h"
 
 #include <algorithm>
@@ -249,6 +250,10 @@ void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpola
     uint64_t passed = 0;
     if (fused != DiffuseFillPath::None &&
         ShadeDiffuseFillRasterQuads(fused, setup, planes, primitive, quads, count, &passed)) {
+        if (setup.occlusionSamples && passed) setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
+        return;
+    }
+    if (fused == DiffuseFillPath::None && ShadeTextureFillRasterQuads(setup, planes, primitive, quads, count, &passed)) {
         if (setup.occlusionSamples && passed) setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
         return;
     }

@@ -17,48 +17,12 @@ DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup& setup) {
     inputs.specular = &probe + 1;  // any other address: never the diffuse one
     if (SelectedStageSource(stages, inputs, false) != &probe || SelectedStageSource(stages, inputs, true) != &probe)
         return DiffuseFillPath::None;
-    const OutputMergerSetup& merger = setup.merger;
-    if (merger.fog.kind != PixelFogKind::None || merger.alphaTest.enabled || merger.compareW ||
-        merger.targetCount != 1)
-        return DiffuseFillPath::None;
-    const ColorTargetSetup& target = merger.targets[0];
-    if (!CanBlendSourceAlphaOver(target)) return DiffuseFillPath::None;  // A/X8R8G8B8, all channels, no sRGB
-    const BlendSetup& blend = merger.blend[0];
-    const bool hasAlpha = target.path == ColorTargetPath::Argb8888;
-    if (blend.sourceAlphaOver) return hasAlpha ? DiffuseFillPath::BlendArgb : DiffuseFillPath::BlendXrgb;
-    if (!blend.enabled && blend.clampToUnit) return hasAlpha ? DiffuseFillPath::WriteArgb : DiffuseFillPath::WriteXrgb;
-    return DiffuseFillPath::None;
+    return FillMergePathOf(setup.merger);
 }
 
 namespace {
 
-// The merger's steps after the pixel stage for one quad whose saturated
-// diffuse color is r, g, b, a: depth/stencil, then the blend or the store.
-template <bool HasAlpha, bool Blend, bool Tests>
-[[gnu::always_inline]] inline QuadMask MergeDiffuseQuad(const OutputMergerSetup& merger,
-                                                        const MergePrimitive& primitive, unsigned x, unsigned y,
-                                                        QuadMask live, const float* z, __m128 r, __m128 g, __m128 b,
-                                                        __m128 a) {
-    if constexpr (Tests) {
-        live = DepthStencilQuad(merger.depthStencil, x, y, live, z, primitive.depthOffset, primitive.counterClockwise);
-        if (!live) return 0;
-    }
-    const ColorTargetView& target = merger.targets[0].view;
-    uint8_t* const row0 = target.data + size_t(y) * target.pitch + size_t(x) * 4;
-    __m128i packed;
-    if constexpr (Blend) {
-        packed = BlendSourceAlphaOverLanes<HasAlpha>(LoadArgbQuadAt(row0, target.pitch, live), r, g, b, a);
-    } else {
-        packed = PackSaturatedArgb<HasAlpha>(r, g, b, a);
-    }
-    StoreArgbQuadAt(row0, target.pitch, live, packed);
-    return live;
-}
-
-// Whether the loops need their per-quad depth/stencil test and counting.
-bool NeedsTests(const PixelPipelineSetup& setup) {
-    return setup.merger.depthStencil.run != nullptr || setup.occlusionSamples != nullptr;
-}
+bool NeedsTests(const PixelPipelineSetup& setup) { return FillNeedsTests(setup.merger, setup.occlusionSamples); }
 
 inline unsigned CountPixels(QuadMask mask) { return unsigned(__builtin_popcount(mask)); }
 
@@ -74,7 +38,7 @@ uint64_t ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& p
         const QuadMask live = coverage[q] & kFullQuad;
         if (!live) continue;
         const float(*diffuse)[4] = quads[q].varying + kVaryingDiffuse * 4;
-        const QuadMask written = MergeDiffuseQuad<HasAlpha, Blend, Tests>(
+        const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests>(
             setup.merger, primitive, unsigned(quadX[q]), unsigned(quadY[q]), live, quads[q].z,
             SaturateLanes(_mm_loadu_ps(diffuse[0])), SaturateLanes(_mm_loadu_ps(diffuse[1])),
             SaturateLanes(_mm_loadu_ps(diffuse[2])), SaturateLanes(_mm_loadu_ps(diffuse[3])));
@@ -83,17 +47,7 @@ uint64_t ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& p
     return passed;
 }
 
-// A plane's values at the four pixels, (atOrigin + ddx * x) + ddy * y as
-// InterpolateQuad's EvaluateInto computes them; ddy * y is the same for
-// every quad of a row (Row), so it is computed when the row changes.
-struct PlaneLanes {
-    __m128 atOrigin, ddx, ddy, row;
-    explicit PlaneLanes(const AttributePlane& plane)
-        : atOrigin(_mm_set1_ps(plane.atOrigin)), ddx(_mm_set1_ps(plane.ddx)), ddy(_mm_set1_ps(plane.ddy)),
-          row(_mm_setzero_ps()) {}
-    void Row(__m128 y) { row = _mm_mul_ps(ddy, y); }
-    __m128 At(__m128 x) const { return _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x)), row); }
-};
+using PlaneLanes = FillPlaneLanes;
 
 template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests>
 uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
@@ -140,7 +94,7 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
             va = _mm_mul_ps(va, inverseQ);
         }
         const QuadMask written =
-            MergeDiffuseQuad<HasAlpha, Blend, Tests>(setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live,
+            MergeFillQuad<HasAlpha, Blend, Tests>(setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live,
                                               depth, SaturateLanes(vr), SaturateLanes(vg), SaturateLanes(vb),
                                               SaturateLanes(va));
         if (counting) passed += CountPixels(written);

@@ -22,12 +22,14 @@
 
 #include "core/raster/rasterize_triangle.h"
 #include "core/render/pixel_pipeline.h"
+#include "core/render/pixel_pipeline_fill_merge.h"
 
 #include <cstdint>
 
 namespace soft9 {
 
-enum class DiffuseFillPath : uint8_t { None, BlendArgb, BlendXrgb, WriteArgb, WriteXrgb };
+// The merge the path runs (None: the path does not apply).
+using DiffuseFillPath = FillMergePath;
 
 DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup& setup);
 

@@ -1,0 +1,363 @@
+#include "core/render/pixel_pipeline_texture_fill.h"
+
+#include "core/raster/quad_simd.h"
+#include "core/render/pixel_pipeline_fill_merge.h"
+
+#include <cstddef>
+
+namespace soft9 {
+
+#if defined(__SSE2__)
+
+namespace {
+
+static_assert(sizeof(StageColors) == 16 * sizeof(float) && offsetof(StageColors, g) == 4 * sizeof(float) &&
+                  offsetof(StageColors, b) == 8 * sizeof(float) && offsetof(StageColors, a) == 12 * sizeof(float),
+              "StageColors is r, g, b, a rows of four floats");
+
+// Where a fill stage's operands live during a batch: the saturated diffuse
+// color, the cascade's CURRENT (every stage's result, written in place) and
+// the texel of the stage being run.
+struct FillRegisters {
+    alignas(16) StageColors diffuse;
+    alignas(16) StageColors current;
+    alignas(16) StageColors texel;
+};
+
+// One SELECTARG or MODULATE, its sources resolved: x1 (the selected source
+// or Arg1) and x2 (MODULATE's Arg2), each the start of a StageColors.
+struct FillOperation {
+    bool modulate = false;
+    const float* x1 = nullptr;
+    const float* x2 = nullptr;
+};
+
+// One stage: its sampling (when the stage samples: the sampler, the planes
+// of the coordinates it reads and where they are evaluated) and its two
+// operations.
+struct FillStage {
+    int sampledStage = -1;  // the stage whose texture is sampled before the operations; -1: none
+    const SamplerSetup* sampler = nullptr;
+    unsigned coordinateCount = 0;  // u, v (2) or u, v, w (3)
+    FillPlaneLanes coordinate[3];
+    FillOperation color, alpha;
+};
+
+// The stages of a setup resolved against `registers`; false when some stage
+// is outside the path.
+class FillCascade {
+public:
+    bool Resolve(const PixelPipelineSetup& setup, FillRegisters* registers) {
+        const TextureStageSetup& stages = setup.stages;
+        if (setup.shader.program || setup.specularEnable || stages.readsSpecular || stages.usesTemp) return false;
+        if (stages.stageCount == 0 || stages.textureReadMask == 0) return false;
+        if (stages.textureReadMask >> stages.stageCount) return false;  // PREMODULATE's next-stage texel
+        readsDiffuse_ = false;
+        count_ = 0;
+        for (unsigned s = 0; s < stages.stageCount; ++s) {
+            const TextureStage& stage = stages.stages[s];
+            if (stage.bump || stage.perturbedByPreviousStage || stage.readsNextTexture || stage.resultToTemp)
+                return false;
+            const bool sampled = (stages.textureReadMask >> s) & 1u;
+            if (sampled && setup.sampling[s].projected) return false;
+            FillStage& fill = stages_[count_++];
+            fill.sampledStage = sampled ? int(s) : -1;
+            if (!ResolveOperation(stage.colorSelects, stage.colorModulates, stage.colorArgument, s, sampled,
+                                  registers, &fill.color) ||
+                !ResolveOperation(stage.alphaSelects, stage.alphaModulates, stage.alphaArgument, s, sampled,
+                                  registers, &fill.alpha))
+                return false;
+        }
+        return true;
+    }
+
+    unsigned count() const { return count_; }
+    const FillStage& stage(unsigned i) const { return stages_[i]; }
+    FillStage& stage(unsigned i) { return stages_[i]; }
+    bool readsDiffuse() const { return readsDiffuse_; }
+
+private:
+    const float* Source(const StageArgument& argument, unsigned s, bool sampled, FillRegisters* registers) {
+        switch (argument.source) {
+        case StageArgumentSource::Diffuse:
+            readsDiffuse_ = true;
+            return registers->diffuse.r;
+        case StageArgumentSource::Current:
+            // CURRENT is the diffuse color at stage 0.
+            if (s == 0) readsDiffuse_ = true;
+            return s == 0 ? registers->diffuse.r : registers->current.r;
+        case StageArgumentSource::Texture:
+            return sampled ? registers->texel.r : nullptr;
+        case StageArgumentSource::Constant:
+            return argument.constant.r;
+        case StageArgumentSource::Specular:
+        case StageArgumentSource::Temp:
+            break;
+        }
+        return nullptr;
+    }
+
+    bool ResolveOperation(int8_t selects, bool modulates, const StageArgument (&arguments)[3], unsigned s,
+                          bool sampled, FillRegisters* registers, FillOperation* out) {
+        if (selects >= 0) {
+            out->modulate = false;
+            out->x1 = Source(arguments[selects], s, sampled, registers);
+            return out->x1 != nullptr;
+        }
+        if (!modulates) return false;
+        out->modulate = true;
+        out->x1 = Source(arguments[1], s, sampled, registers);
+        out->x2 = Source(arguments[2], s, sampled, registers);
+        return out->x1 && out->x2;
+    }
+
+    FillStage stages_[kTextureStageCount];
+    unsigned count_ = 0;
+    bool readsDiffuse_ = false;
+};
+
+// Channels [First, First + Count) of one operation into `out` (CURRENT):
+// ClampUnitFour of the source, or MultiplyClampUnitFour of the two.
+template <unsigned C, bool Modulate>
+[[gnu::always_inline]] inline void RunFillChannel(const FillOperation& operation, float* out) {
+    const __m128 x1 = _mm_loadu_ps(operation.x1 + 4 * C);
+    if constexpr (Modulate) {
+        _mm_store_ps(out + 4 * C, ClampUnitLanes(_mm_mul_ps(x1, _mm_loadu_ps(operation.x2 + 4 * C))));
+    } else {
+        _mm_store_ps(out + 4 * C, ClampUnitLanes(x1));
+    }
+}
+
+// The color operation (r, g, b) and the alpha operation (a), unrolled.
+[[gnu::always_inline]] inline void RunFillOperations(const FillStage& stage, float* out) {
+    if (stage.color.modulate) {
+        RunFillChannel<0, true>(stage.color, out);
+        RunFillChannel<1, true>(stage.color, out);
+        RunFillChannel<2, true>(stage.color, out);
+    } else {
+        RunFillChannel<0, false>(stage.color, out);
+        RunFillChannel<1, false>(stage.color, out);
+        RunFillChannel<2, false>(stage.color, out);
+    }
+    if (stage.alpha.modulate) {
+        RunFillChannel<3, true>(stage.alpha, out);
+    } else {
+        RunFillChannel<3, false>(stage.alpha, out);
+    }
+}
+
+// SampleQuad's texels (one Float4 per pixel) as the cascade's channels: a
+// 4x4 transpose, moves only (as the general path's SampleStage).
+[[gnu::always_inline]] inline void StoreTexels(const Float4 (&texels)[4], StageColors* out) {
+    __m128 row0 = _mm_loadu_ps(&texels[0].r), row1 = _mm_loadu_ps(&texels[1].r);
+    __m128 row2 = _mm_loadu_ps(&texels[2].r), row3 = _mm_loadu_ps(&texels[3].r);
+    _MM_TRANSPOSE4_PS(row0, row1, row2, row3);
+    _mm_store_ps(out->r, row0);
+    _mm_store_ps(out->g, row1);
+    _mm_store_ps(out->b, row2);
+    _mm_store_ps(out->a, row3);
+}
+
+const AttributePlane* PerspectivePlane(const TriangleInterpolants& planes, unsigned component) {
+    for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
+        if (planes.perspectiveComponent[j] == component) return &planes.perspective[j];
+    }
+    return nullptr;
+}
+
+// The diffuse planes a batch evaluates per quad (saturated into
+// FillRegisters::diffuse); absent when the stages do not read diffuse or it
+// is constant (flat shading).
+struct FillPlanes {
+    bool diffuse = false;
+    FillPlaneLanes lanes[4];
+};
+
+template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests>
+uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                               const MergePrimitive& primitive, FillCascade& cascade, FillRegisters& registers,
+                               FillPlanes& fill, const RasterQuad* quads, unsigned count) {
+    const bool counting = Tests && setup.occlusionSamples != nullptr;
+    const bool readsZ = Tests && setup.merger.depthStencil.run != nullptr;
+    FillPlaneLanes z(planes.z), weight(planes.weight);
+    const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
+    const unsigned stageCount = cascade.count();
+    float* const current = registers.current.r;
+    // u, v, w of the stage sampling (w only for cube and volume textures).
+    alignas(16) float coordinates[3][4] = {};
+    uint64_t passed = 0;
+    bool haveRow = false;
+    int32_t rowY = 0;
+    for (unsigned q = 0; q < count; ++q) {
+        const RasterQuad& quad = quads[q];
+        const QuadMask live = quad.coverage & kFullQuad;
+        if (!live) continue;
+        if (!haveRow || quad.y != rowY) {
+            haveRow = true;
+            rowY = quad.y;
+            const __m128 y = FillPixelY(quad.y, planes.originY);
+            if (fill.diffuse) {
+                for (FillPlaneLanes& lanes : fill.lanes) lanes.Row(y);
+            }
+            for (unsigned i = 0; i < stageCount; ++i) {
+                FillStage& stage = cascade.stage(i);
+                for (unsigned c = 0; c < stage.coordinateCount; ++c) stage.coordinate[c].Row(y);
+            }
+            if (readsZ) z.Row(y);
+            if constexpr (!UnitWeight) weight.Row(y);
+        }
+        const __m128 x = FillPixelX(quad.x, planes.originX);
+        alignas(16) float depth[kQuadPixels];
+        if (readsZ) _mm_store_ps(depth, z.At(x));
+        // InterpolatePerspective: q clamped to minimumWeight (MAXPS(q, min)),
+        // then v * (1 / q).
+        __m128 inverseQ = one;
+        if constexpr (!UnitWeight) inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x), minimumWeight));
+        const auto interpolate = [&](const FillPlaneLanes& lanes) {
+            const __m128 value = lanes.At(x);
+            if constexpr (UnitWeight) return value;
+            return _mm_mul_ps(value, inverseQ);
+        };
+        if (fill.diffuse) {
+            // Saturated as ColorsFromVarying does.
+            _mm_store_ps(registers.diffuse.r, SaturateLanes(interpolate(fill.lanes[0])));
+            _mm_store_ps(registers.diffuse.g, SaturateLanes(interpolate(fill.lanes[1])));
+            _mm_store_ps(registers.diffuse.b, SaturateLanes(interpolate(fill.lanes[2])));
+            _mm_store_ps(registers.diffuse.a, SaturateLanes(interpolate(fill.lanes[3])));
+        }
+        for (unsigned i = 0; i < stageCount; ++i) {
+            const FillStage& stage = cascade.stage(i);
+            if (stage.sampler) {
+                _mm_store_ps(coordinates[0], interpolate(stage.coordinate[0]));
+                _mm_store_ps(coordinates[1], interpolate(stage.coordinate[1]));
+                if (stage.coordinateCount == 3) _mm_store_ps(coordinates[2], interpolate(stage.coordinate[2]));
+                Float4 texels[4];
+                SampleQuad(*stage.sampler, coordinates[0], coordinates[1], coordinates[2], texels);
+                StoreTexels(texels, &registers.texel);
+            }
+            RunFillOperations(stage, current);
+        }
+        // The merger's saturation of the cascade's color.
+        const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests>(
+            setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live, depth,
+            SaturateLanes(_mm_load_ps(registers.current.r)), SaturateLanes(_mm_load_ps(registers.current.g)),
+            SaturateLanes(_mm_load_ps(registers.current.b)), SaturateLanes(_mm_load_ps(registers.current.a)));
+        if (counting) passed += unsigned(__builtin_popcount(written));
+    }
+    return passed;
+}
+
+template <bool HasAlpha, bool Blend>
+uint64_t ShadeTextureQuadsWeighted(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                                   const MergePrimitive& primitive, FillCascade& cascade,
+                                   FillRegisters& registers, FillPlanes& fill, const RasterQuad* quads,
+                                   unsigned count) {
+    const bool tests = FillNeedsTests(setup.merger, setup.occlusionSamples);
+    if (planes.unitWeight) {
+        return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, true, true>(setup, planes, primitive, cascade, registers,
+                                                                          fill, quads, count)
+                     : ShadeTextureQuadsWith<HasAlpha, Blend, true, false>(setup, planes, primitive, cascade,
+                                                                           registers, fill, quads, count);
+    }
+    return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, false, true>(setup, planes, primitive, cascade, registers,
+                                                                       fill, quads, count)
+                 : ShadeTextureQuadsWith<HasAlpha, Blend, false, false>(setup, planes, primitive, cascade, registers,
+                                                                        fill, quads, count);
+}
+
+}  // namespace
+
+bool TextureFillApplies(const PixelPipelineSetup& setup) {
+    if (FillMergePathOf(setup.merger) == FillMergePath::None) return false;
+    FillRegisters registers;
+    FillCascade cascade;
+    return cascade.Resolve(setup, &registers);
+}
+
+bool ShadeTextureFillRasterQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                                 const MergePrimitive& primitive, const RasterQuad* quads, unsigned count,
+                                 uint64_t* passed) {
+    const FillMergePath path = FillMergePathOf(setup.merger);
+    if (path == FillMergePath::None) return false;
+    FillRegisters registers;
+    FillCascade cascade;
+    if (!cascade.Resolve(setup, &registers)) return false;
+
+    FillPlanes fill;
+    if (cascade.readsDiffuse()) {
+        const AttributePlane* diffuse[4];
+        unsigned found = 0;
+        for (unsigned c = 0; c < 4; ++c)
+            found += (diffuse[c] = PerspectivePlane(planes, kVaryingDiffuse * 4 + c)) != nullptr;
+        if (found == 4) {
+            fill.diffuse = true;
+            for (unsigned c = 0; c < 4; ++c) fill.lanes[c] = FillPlaneLanes(*diffuse[c]);
+        } else {
+            // Flat shading: the provoking vertex's color at every pixel,
+            // saturated once for the batch.
+            float value[4];
+            unsigned constants = 0;
+            for (unsigned j = 0; j < planes.constantCount; ++j) {
+                const unsigned component = planes.constantComponent[j];
+                if (component / 4 == kVaryingDiffuse) {
+                    value[component % 4] = planes.constant[j];
+                    ++constants;
+                }
+            }
+            if (found != 0 || constants != 4) return false;
+            float* const rows[4] = {registers.diffuse.r, registers.diffuse.g, registers.diffuse.b,
+                                    registers.diffuse.a};
+            for (unsigned c = 0; c < 4; ++c) _mm_store_ps(rows[c], SaturateLanes(_mm_set1_ps(value[c])));
+        }
+    }
+    // The coordinates each sampled stage reads: u, v, and w for cube and
+    // volume textures (SampleQuad does not read w of a 2-D texture).
+    for (unsigned i = 0; i < cascade.count(); ++i) {
+        FillStage& stage = cascade.stage(i);
+        if (stage.sampledStage < 0) continue;
+        const StageSampling& sampling = setup.sampling[stage.sampledStage];
+        const unsigned slot = kVaryingTexCoord0 + unsigned(stage.sampledStage);
+        stage.sampler = &sampling.sampler;
+        stage.coordinateCount = sampling.texture.type == TextureType::Texture2D ? 2 : 3;
+        for (unsigned c = 0; c < stage.coordinateCount; ++c) {
+            const AttributePlane* plane = PerspectivePlane(planes, slot * 4 + c);
+            if (!plane) return false;
+            stage.coordinate[c] = FillPlaneLanes(*plane);
+        }
+    }
+
+    switch (path) {
+    case FillMergePath::BlendArgb:
+        *passed = ShadeTextureQuadsWeighted<true, true>(setup, planes, primitive, cascade, registers, fill, quads,
+                                                        count);
+        return true;
+    case FillMergePath::BlendXrgb:
+        *passed = ShadeTextureQuadsWeighted<false, true>(setup, planes, primitive, cascade, registers, fill, quads,
+                                                         count);
+        return true;
+    case FillMergePath::WriteArgb:
+        *passed = ShadeTextureQuadsWeighted<true, false>(setup, planes, primitive, cascade, registers, fill, quads,
+                                                         count);
+        return true;
+    case FillMergePath::WriteXrgb:
+        *passed = ShadeTextureQuadsWeighted<false, false>(setup, planes, primitive, cascade, registers, fill, quads,
+                                                          count);
+        return true;
+    case FillMergePath::None:
+        break;
+    }
+    return false;
+}
+
+#else  // no SSE2: the general path everywhere
+
+bool TextureFillApplies(const PixelPipelineSetup&) { return false; }
+
+bool ShadeTextureFillRasterQuads(const PixelPipelineSetup&, const TriangleInterpolants&, const MergePrimitive&,
+                                 const RasterQuad*, unsigned, uint64_t*) {
+    return false;
+}
+
+#endif
+
+}  // namespace soft9
