@@ -15,6 +15,7 @@
 #include "api/texture_stage_state.h"
 #include "core/pixel/texture_stage_setup.h"
 #include "core/render/pixel_pipeline.h"
+#include "core/render/pixel_pipeline_fill_merge.h"
 #include "core/render/pixel_pipeline_texture_fill.h"
 
 #include <gtest/gtest.h>
@@ -68,7 +69,9 @@ struct Textures {
     }
 };
 
-std::vector<DWORD> RenderStates(bool blend, bool depthTest) {
+// alphaOne: alpha blended ONE / INVSRCALPHA (SEPARATEALPHABLENDENABLE), as
+// Dear ImGui's dx9 backend draws.
+std::vector<DWORD> RenderStates(bool blend, bool depthTest, bool alphaOne) {
     std::vector<DWORD> rs(256, 0);
     rs[D3DRS_ZENABLE] = depthTest ? D3DZB_TRUE : D3DZB_FALSE;
     rs[D3DRS_ZFUNC] = D3DCMP_LESS;
@@ -79,6 +82,10 @@ std::vector<DWORD> RenderStates(bool blend, bool depthTest) {
     rs[D3DRS_DESTBLEND] = D3DBLEND_INVSRCALPHA;
     rs[D3DRS_BLENDOP] = D3DBLENDOP_ADD;
     rs[D3DRS_BLENDFACTOR] = 0xFFFFFFFFu;
+    rs[D3DRS_SEPARATEALPHABLENDENABLE] = alphaOne ? TRUE : FALSE;
+    rs[D3DRS_SRCBLENDALPHA] = D3DBLEND_ONE;
+    rs[D3DRS_DESTBLENDALPHA] = D3DBLEND_INVSRCALPHA;
+    rs[D3DRS_BLENDOPALPHA] = D3DBLENDOP_ADD;
     for (D3DRENDERSTATETYPE s : {D3DRS_STENCILFUNC, D3DRS_CCW_STENCILFUNC}) rs[s] = D3DCMP_ALWAYS;
     rs[D3DRS_STENCILMASK] = rs[D3DRS_STENCILWRITEMASK] = 0xFFFFFFFFu;
     rs[D3DRS_COLORWRITEENABLE] = 0xF;
@@ -137,7 +144,7 @@ struct Scene {
     std::vector<float> depth = std::vector<float>(kSize * kSize);
     PixelPipelineSetup setup;
 
-    Scene(const CascadeCase& cascade, D3DFORMAT format, bool blend, bool depthTest) {
+    Scene(const CascadeCase& cascade, D3DFORMAT format, bool blend, bool depthTest, bool alphaOne = false) {
         for (unsigned i = 0; i < color.size(); ++i) color[i] = 0x01000000u * (i * 37u % 256u) + i * 0x00010203u * 7u;
         for (unsigned i = 0; i < depth.size(); ++i) depth[i] = (i % 3 == 0) ? 0.25f : 0.75f;
         TextureStageState stageState;
@@ -178,7 +185,7 @@ struct Scene {
         DepthStencilSurfaceView depthView{reinterpret_cast<uint8_t*>(depth.data()), kSize * 4, kSize, kSize,
                                           D3DFMT_D32F_LOCKABLE};
         if (depthTest) targets.depthStencil = &depthView;
-        EXPECT_TRUE(BuildOutputMergerSetup(RenderStates(blend, depthTest).data(), targets, OutputMergerDrawInputs{},
+        EXPECT_TRUE(BuildOutputMergerSetup(RenderStates(blend, depthTest, alphaOne).data(), targets, OutputMergerDrawInputs{},
                                            &setup.merger));
     }
 };
@@ -257,19 +264,28 @@ void DrawGeneral(Scene& scene, const TriangleInterpolants& planes, const std::ve
 struct Target {
     D3DFORMAT format;
     bool blend, depthTest, count;
+    bool alphaOne = false;
 };
 
 const Target kTargets[] = {
     {D3DFMT_A8R8G8B8, false, false, false}, {D3DFMT_X8R8G8B8, false, false, false},
     {D3DFMT_A8R8G8B8, true, false, false},  {D3DFMT_X8R8G8B8, true, false, true},
     {D3DFMT_A8R8G8B8, true, true, true},    {D3DFMT_X8R8G8B8, false, true, false},
+    {D3DFMT_A8R8G8B8, true, false, false, true}, {D3DFMT_X8R8G8B8, true, false, false, true},
+    {D3DFMT_A8R8G8B8, true, true, true, true},
 };
 
 TEST(TextureFillPath, TakenForTheStatesItCovers) {
     for (const CascadeCase& cascade : Cascades()) {
         for (const Target& target : kTargets) {
-            auto scene = std::make_unique<Scene>(cascade, target.format, target.blend, target.depthTest);
+            auto scene = std::make_unique<Scene>(cascade, target.format, target.blend, target.depthTest,
+                                                     target.alphaOne);
             EXPECT_TRUE(TextureFillApplies(scene->setup)) << cascade.name;
+            if (target.alphaOne) {
+                EXPECT_EQ(FillMergePathOf(scene->setup.merger), target.format == D3DFMT_A8R8G8B8
+                                                                    ? FillMergePath::BlendArgbAlphaOne
+                                                                    : FillMergePath::BlendXrgb);
+            }
         }
     }
 }
@@ -321,8 +337,10 @@ TEST(TextureFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
                 const bool unitWeight = variant & 1, flat = (variant >> 1) & 1;
                 const TriangleInterpolants planes =
                     Planes(unsigned(cascade.stages.size()), unitWeight, flat, variant >> 2);
-                auto fused = std::make_unique<Scene>(cascade, target.format, target.blend, target.depthTest);
-                auto general = std::make_unique<Scene>(cascade, target.format, target.blend, target.depthTest);
+                auto fused = std::make_unique<Scene>(cascade, target.format, target.blend, target.depthTest,
+                                                     target.alphaOne);
+                auto general = std::make_unique<Scene>(cascade, target.format, target.blend, target.depthTest,
+                                                     target.alphaOne);
                 std::atomic<uint64_t> fusedCount{0}, generalCount{0};
                 if (target.count) {
                     fused->setup.occlusionSamples = &fusedCount;
@@ -334,7 +352,8 @@ TEST(TextureFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
                 DrawGeneral(*general, planes, raster);
                 const std::string where = std::string(cascade.name) + ", variant " + std::to_string(variant) +
                                           ", format " + std::to_string(target.format) + ", blend " +
-                                          std::to_string(target.blend) + ", depth " + std::to_string(target.depthTest);
+                                          std::to_string(target.blend) + ", depth " + std::to_string(target.depthTest) +
+                                          ", alpha one " + std::to_string(target.alphaOne);
                 EXPECT_EQ(fused->color, general->color) << where;
                 EXPECT_NE(fused->color, before) << where;  // something was drawn
                 EXPECT_EQ(0, std::memcmp(fused->depth.data(), general->depth.data(), fused->depth.size() * 4))

@@ -91,7 +91,9 @@ inline __m128i PackSaturatedArgb(__m128 r, __m128 g, __m128 b, __m128 a) {
 // destination pixels, saturated and packed: per channel
 // round(saturate(s * As + d * (1 - As)) * 255), d = byte * (1 / 255);
 // X8R8G8B8's destination alpha is never read (its result byte is 0xFF).
-template <bool HasAlpha>
+// AlphaOne: alpha blended ONE / INVSRCALPHA instead, round(saturate(As + d *
+// (1 - As)) * 255) (BlendQuad's As * 1 is As exactly).
+template <bool HasAlpha, bool AlphaOne = false>
 inline __m128i BlendSourceAlphaOverLanes(__m128i pixels, __m128 r, __m128 g, __m128 b, __m128 a) {
     const __m128i byteMask = _mm_set1_epi32(0xFF);
     const __m128 toUnit = _mm_set1_ps(1.0f / 255.0f);
@@ -106,7 +108,11 @@ inline __m128i BlendSourceAlphaOverLanes(__m128i pixels, __m128 r, __m128 g, __m
     const __m128i gb = blendChannel(g, unpack(8));
     const __m128i bb = blendChannel(b, unpack(0));
     __m128i ab = _mm_setzero_si128();
-    if constexpr (HasAlpha) ab = blendChannel(a, unpack(24));
+    if constexpr (HasAlpha && AlphaOne) {
+        ab = Unorm8Lanes(SaturateLanes(_mm_add_ps(a, _mm_mul_ps(unpack(24), inverse))));
+    } else if constexpr (HasAlpha) {
+        ab = blendChannel(a, unpack(24));
+    }
     return PackArgbLanes<HasAlpha>(rb, gb, bb, ab);
 }
 

@@ -160,6 +160,9 @@ BlendSetup MakeBlendSetup(const BlendState& state, bool clampToUnit) {
     setup.sourceAlphaOver = clampToUnit && color.src == over.src && color.dest == over.dest &&
                             alpha.src == over.src && alpha.dest == over.dest && IsAddOp(state.blendOp) &&
                             IsAddOp(alphaOp);
+    setup.sourceAlphaOverAlphaOne = clampToUnit && color.src == over.src && color.dest == over.dest &&
+                                    alpha.src == D3DBLEND_ONE && alpha.dest == D3DBLEND_INVSRCALPHA &&
+                                    IsAddOp(state.blendOp) && IsAddOp(alphaOp);
     return setup;
 }
 

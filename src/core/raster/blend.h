@@ -78,6 +78,10 @@ struct BlendSetup {
     // the output merger may run fused with the load and store
     // (BlendSourceAlphaOverQuad); the same formula, the same bits.
     bool sourceAlphaOver = false;
+    // The same color blend with alpha blended ONE / INVSRCALPHA ADD
+    // (SEPARATEALPHABLENDENABLE: a + d * (1 - a), the alpha of premultiplied
+    // "over"; Dear ImGui's dx9 backend sets it), the target UNORM.
+    bool sourceAlphaOverAlphaOne = false;
 };
 
 // clampToUnit: the target is UNORM (not a float format).

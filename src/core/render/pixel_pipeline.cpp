@@ -1,6 +1,7 @@
 #include "core/render/pixel_pipeline.h"
 
 #include "core/render/pixel_pipeline_diffuse_fill.h"
+#include "core/render/pixel_pipeline_fill_merge.h"
 #include "core/render/pixel_pipeline_texture_fill.h"
 #include "core/raster/quad_simd.h"
 
@@ -246,16 +247,19 @@ void ShadeQuadsGeneral(const PixelPipelineSetup& setup, const MergePrimitive& pr
 
 void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                         const MergePrimitive& primitive, const RasterQuad* quads, unsigned count) {
-    const DiffuseFillPath fused = DiffuseFillPathOf(setup);
-    uint64_t passed = 0;
-    if (fused != DiffuseFillPath::None &&
-        ShadeDiffuseFillRasterQuads(fused, setup, planes, primitive, quads, count, &passed)) {
-        if (setup.occlusionSamples && passed) setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
-        return;
-    }
-    if (fused == DiffuseFillPath::None && ShadeTextureFillRasterQuads(setup, planes, primitive, quads, count, &passed)) {
-        if (setup.occlusionSamples && passed) setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
-        return;
+    // Both fused paths need the fused merge: one cheap test first for the
+    // draws that take neither (fog, alpha test, other targets or blends).
+    if (FillMergePathOf(setup.merger) != FillMergePath::None) {
+        const DiffuseFillPath fused = DiffuseFillPathOf(setup);
+        uint64_t passed = 0;
+        if (fused != DiffuseFillPath::None ? ShadeDiffuseFillRasterQuads(fused, setup, planes, primitive, quads, count,
+                                                                         &passed)
+                                           : ShadeTextureFillRasterQuads(setup, planes, primitive, quads, count,
+                                                                         &passed)) {
+            if (setup.occlusionSamples && passed)
+                setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
+            return;
+        }
     }
     QuadInterpolants interpolated[kRasterQuadBatch];
     int32_t xs[kRasterQuadBatch], ys[kRasterQuadBatch];

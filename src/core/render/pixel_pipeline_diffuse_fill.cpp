@@ -17,7 +17,8 @@ DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup& setup) {
     inputs.specular = &probe + 1;  // any other address: never the diffuse one
     if (SelectedStageSource(stages, inputs, false) != &probe || SelectedStageSource(stages, inputs, true) != &probe)
         return DiffuseFillPath::None;
-    return FillMergePathOf(setup.merger);
+    const FillMergePath path = FillMergePathOf(setup.merger);
+    return path == FillMergePath::BlendArgbAlphaOne ? DiffuseFillPath::None : path;  // not on this path
 }
 
 namespace {
@@ -138,7 +139,8 @@ uint64_t ShadeDiffuseFillQuads(DiffuseFillPath path, const PixelPipelineSetup& s
             return ShadeQuadsTested<true, false>(setup, primitive, quads, quadX, quadY, coverage, count);
         case DiffuseFillPath::WriteXrgb:
             return ShadeQuadsTested<false, false>(setup, primitive, quads, quadX, quadY, coverage, count);
-        case DiffuseFillPath::None: break;
+        case DiffuseFillPath::None:
+        case DiffuseFillPath::BlendArgbAlphaOne: break;
     }
     return 0;
 }
@@ -169,7 +171,8 @@ bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup&
         case DiffuseFillPath::WriteXrgb:
             *passed = ShadeRasterQuadsWeighted<false, false>(setup, planes, primitive, diffuse, quads, count);
             return true;
-        case DiffuseFillPath::None: break;
+        case DiffuseFillPath::None:
+        case DiffuseFillPath::BlendArgbAlphaOne: break;
     }
     return false;
 }

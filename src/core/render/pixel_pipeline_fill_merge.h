@@ -20,7 +20,9 @@
 
 namespace soft9 {
 
-enum class FillMergePath : uint8_t { None, BlendArgb, BlendXrgb, WriteArgb, WriteXrgb };
+// BlendArgbAlphaOne: BlendSetup::sourceAlphaOverAlphaOne into A8R8G8B8 (into
+// X8R8G8B8, whose alpha is not kept, it is BlendXrgb).
+enum class FillMergePath : uint8_t { None, BlendArgb, BlendXrgb, WriteArgb, WriteXrgb, BlendArgbAlphaOne };
 
 // Which of the fused merges `merger` allows (None: the general merger).
 inline FillMergePath FillMergePathOf(const OutputMergerSetup& merger) {
@@ -32,6 +34,7 @@ inline FillMergePath FillMergePathOf(const OutputMergerSetup& merger) {
     const BlendSetup& blend = merger.blend[0];
     const bool hasAlpha = target.path == ColorTargetPath::Argb8888;
     if (blend.sourceAlphaOver) return hasAlpha ? FillMergePath::BlendArgb : FillMergePath::BlendXrgb;
+    if (blend.sourceAlphaOverAlphaOne) return hasAlpha ? FillMergePath::BlendArgbAlphaOne : FillMergePath::BlendXrgb;
     if (!blend.enabled && blend.clampToUnit) return hasAlpha ? FillMergePath::WriteArgb : FillMergePath::WriteXrgb;
     return FillMergePath::None;
 }
@@ -44,8 +47,9 @@ inline bool FillNeedsTests(const OutputMergerSetup& merger, const std::atomic<ui
 #if defined(__SSE2__)
 
 // One quad whose saturated source color is r, g, b, a: depth/stencil (when
-// Tests), then the blend or the store. Returns the pixels written.
-template <bool HasAlpha, bool Blend, bool Tests>
+// Tests), then the blend (AlphaOne: BlendArgbAlphaOne's) or the store.
+// Returns the pixels written.
+template <bool HasAlpha, bool Blend, bool Tests, bool AlphaOne = false>
 [[gnu::always_inline]] inline QuadMask MergeFillQuad(const OutputMergerSetup& merger, const MergePrimitive& primitive,
                                                      unsigned x, unsigned y, QuadMask live, const float* z, __m128 r,
                                                      __m128 g, __m128 b, __m128 a) {
@@ -57,7 +61,7 @@ template <bool HasAlpha, bool Blend, bool Tests>
     uint8_t* const row0 = target.data + size_t(y) * target.pitch + size_t(x) * 4;
     __m128i packed;
     if constexpr (Blend) {
-        packed = BlendSourceAlphaOverLanes<HasAlpha>(LoadArgbQuadAt(row0, target.pitch, live), r, g, b, a);
+        packed = BlendSourceAlphaOverLanes<HasAlpha, AlphaOne>(LoadArgbQuadAt(row0, target.pitch, live), r, g, b, a);
     } else {
         packed = PackSaturatedArgb<HasAlpha>(r, g, b, a);
     }

@@ -173,7 +173,7 @@ struct FillPlanes {
     FillPlaneLanes lanes[4];
 };
 
-template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests>
+template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests>
 uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                                const MergePrimitive& primitive, FillCascade& cascade, FillRegisters& registers,
                                FillPlanes& fill, const RasterQuad* quads, unsigned count) {
@@ -238,7 +238,7 @@ uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleIn
             RunFillOperations(stage, current);
         }
         // The merger's saturation of the cascade's color.
-        const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests>(
+        const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests, AlphaOne>(
             setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live, depth,
             SaturateLanes(_mm_load_ps(registers.current.r)), SaturateLanes(_mm_load_ps(registers.current.g)),
             SaturateLanes(_mm_load_ps(registers.current.b)), SaturateLanes(_mm_load_ps(registers.current.a)));
@@ -247,21 +247,21 @@ uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleIn
     return passed;
 }
 
-template <bool HasAlpha, bool Blend>
+template <bool HasAlpha, bool Blend, bool AlphaOne>
 uint64_t ShadeTextureQuadsWeighted(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                                    const MergePrimitive& primitive, FillCascade& cascade,
                                    FillRegisters& registers, FillPlanes& fill, const RasterQuad* quads,
                                    unsigned count) {
     const bool tests = FillNeedsTests(setup.merger, setup.occlusionSamples);
     if (planes.unitWeight) {
-        return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, true, true>(setup, planes, primitive, cascade, registers,
+        return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, true, true>(setup, planes, primitive, cascade, registers,
                                                                           fill, quads, count)
-                     : ShadeTextureQuadsWith<HasAlpha, Blend, true, false>(setup, planes, primitive, cascade,
+                     : ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, true, false>(setup, planes, primitive, cascade,
                                                                            registers, fill, quads, count);
     }
-    return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, false, true>(setup, planes, primitive, cascade, registers,
+    return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, false, true>(setup, planes, primitive, cascade, registers,
                                                                        fill, quads, count)
-                 : ShadeTextureQuadsWith<HasAlpha, Blend, false, false>(setup, planes, primitive, cascade, registers,
+                 : ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, false, false>(setup, planes, primitive, cascade, registers,
                                                                         fill, quads, count);
 }
 
@@ -328,20 +328,24 @@ bool ShadeTextureFillRasterQuads(const PixelPipelineSetup& setup, const Triangle
 
     switch (path) {
     case FillMergePath::BlendArgb:
-        *passed = ShadeTextureQuadsWeighted<true, true>(setup, planes, primitive, cascade, registers, fill, quads,
+        *passed = ShadeTextureQuadsWeighted<true, true, false>(setup, planes, primitive, cascade, registers, fill, quads,
                                                         count);
         return true;
     case FillMergePath::BlendXrgb:
-        *passed = ShadeTextureQuadsWeighted<false, true>(setup, planes, primitive, cascade, registers, fill, quads,
+        *passed = ShadeTextureQuadsWeighted<false, true, false>(setup, planes, primitive, cascade, registers, fill, quads,
                                                          count);
         return true;
     case FillMergePath::WriteArgb:
-        *passed = ShadeTextureQuadsWeighted<true, false>(setup, planes, primitive, cascade, registers, fill, quads,
+        *passed = ShadeTextureQuadsWeighted<true, false, false>(setup, planes, primitive, cascade, registers, fill, quads,
                                                          count);
         return true;
     case FillMergePath::WriteXrgb:
-        *passed = ShadeTextureQuadsWeighted<false, false>(setup, planes, primitive, cascade, registers, fill, quads,
+        *passed = ShadeTextureQuadsWeighted<false, false, false>(setup, planes, primitive, cascade, registers, fill, quads,
                                                           count);
+        return true;
+    case FillMergePath::BlendArgbAlphaOne:
+        *passed = ShadeTextureQuadsWeighted<true, true, true>(setup, planes, primitive, cascade, registers, fill, quads,
+                                                              count);
         return true;
     case FillMergePath::None:
         break;
