@@ -247,15 +247,15 @@ void ShadeQuadsGeneral(const PixelPipelineSetup& setup, const MergePrimitive& pr
 
 void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                         const MergePrimitive& primitive, const RasterQuad* quads, unsigned count) {
-    // Both fused paths need the fused merge: one cheap test first for the
-    // draws that take neither (fog, alpha test, other targets or blends).
-    if (FillMergePathOf(setup.merger) != FillMergePath::None) {
-        const DiffuseFillPath fused = DiffuseFillPathOf(setup);
+    // Both fused paths are fixed function and need the fused merge: cheap
+    // tests first for the draws that take neither (shaders, fog, alpha test,
+    // other targets or blends).
+    const FillMergePath merge = setup.shader.program ? FillMergePath::None : FillMergePathOf(setup.merger);
+    if (merge != FillMergePath::None) {
+        const bool diffuse = merge != FillMergePath::BlendArgbAlphaOne && DiffuseFillStages(setup);
         uint64_t passed = 0;
-        if (fused != DiffuseFillPath::None ? ShadeDiffuseFillRasterQuads(fused, setup, planes, primitive, quads, count,
-                                                                         &passed)
-                                           : ShadeTextureFillRasterQuads(setup, planes, primitive, quads, count,
-                                                                         &passed)) {
+        if (diffuse ? ShadeDiffuseFillRasterQuads(merge, setup, planes, primitive, quads, count, &passed)
+                    : ShadeTextureFillRasterQuads(merge, setup, planes, primitive, quads, count, &passed)) {
             if (setup.occlusionSamples && passed)
                 setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
             return;

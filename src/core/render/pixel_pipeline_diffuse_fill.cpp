@@ -6,17 +6,20 @@ namespace soft9 {
 
 #if defined(__SSE2__)
 
-DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup& setup) {
+bool DiffuseFillStages(const PixelPipelineSetup& setup) {
     const TextureStageSetup& stages = setup.stages;
     if (setup.shader.program || !stages.singleSelection || setup.specularEnable || stages.textureReadMask != 0)
-        return DiffuseFillPath::None;
+        return false;
     // Both selections read the interpolated diffuse color.
     StageColors probe;
     TextureStageQuadInputs inputs;
     inputs.diffuse = &probe;
     inputs.specular = &probe + 1;  // any other address: never the diffuse one
-    if (SelectedStageSource(stages, inputs, false) != &probe || SelectedStageSource(stages, inputs, true) != &probe)
-        return DiffuseFillPath::None;
+    return SelectedStageSource(stages, inputs, false) == &probe && SelectedStageSource(stages, inputs, true) == &probe;
+}
+
+DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup& setup) {
+    if (!DiffuseFillStages(setup)) return DiffuseFillPath::None;
     const FillMergePath path = FillMergePathOf(setup.merger);
     return path == FillMergePath::BlendArgbAlphaOne ? DiffuseFillPath::None : path;  // not on this path
 }
@@ -180,6 +183,8 @@ bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup&
 #else  // no SSE2: the general path everywhere
 
 DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup&) { return DiffuseFillPath::None; }
+
+bool DiffuseFillStages(const PixelPipelineSetup&) { return false; }
 
 uint64_t ShadeDiffuseFillQuads(DiffuseFillPath, const PixelPipelineSetup&, const MergePrimitive&,
                                const QuadInterpolants*, const int32_t*, const int32_t*, const uint32_t*, unsigned) {

@@ -33,6 +33,11 @@ using DiffuseFillPath = FillMergePath;
 
 DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup& setup);
 
+// The stage part of DiffuseFillPathOf: fixed function, one plain selection
+// of the diffuse color, no texture, no specular add (the merge part is
+// FillMergePathOf, BlendArgbAlphaOne excluded).
+bool DiffuseFillStages(const PixelPipelineSetup& setup);
+
 // ShadeQuads for a setup whose path is not None, from interpolated quads.
 // Returns the pixels that passed every test (for occlusion queries).
 uint64_t ShadeDiffuseFillQuads(DiffuseFillPath path, const PixelPipelineSetup& setup,

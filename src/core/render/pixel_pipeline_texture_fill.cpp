@@ -274,10 +274,9 @@ bool TextureFillApplies(const PixelPipelineSetup& setup) {
     return cascade.Resolve(setup, &registers);
 }
 
-bool ShadeTextureFillRasterQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
-                                 const MergePrimitive& primitive, const RasterQuad* quads, unsigned count,
-                                 uint64_t* passed) {
-    const FillMergePath path = FillMergePathOf(setup.merger);
+bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& setup,
+                                 const TriangleInterpolants& planes, const MergePrimitive& primitive,
+                                 const RasterQuad* quads, unsigned count, uint64_t* passed) {
     if (path == FillMergePath::None) return false;
     FillRegisters registers;
     FillCascade cascade;
@@ -357,8 +356,8 @@ bool ShadeTextureFillRasterQuads(const PixelPipelineSetup& setup, const Triangle
 
 bool TextureFillApplies(const PixelPipelineSetup&) { return false; }
 
-bool ShadeTextureFillRasterQuads(const PixelPipelineSetup&, const TriangleInterpolants&, const MergePrimitive&,
-                                 const RasterQuad*, unsigned, uint64_t*) {
+bool ShadeTextureFillRasterQuads(FillMergePath, const PixelPipelineSetup&, const TriangleInterpolants&,
+                                 const MergePrimitive&, const RasterQuad*, unsigned, uint64_t*) {
     return false;
 }
 

@@ -26,6 +26,7 @@
 
 #include "core/raster/rasterize_triangle.h"
 #include "core/render/pixel_pipeline.h"
+#include "core/render/pixel_pipeline_fill_merge.h"
 
 #include <cstdint>
 
@@ -37,8 +38,9 @@ bool TextureFillApplies(const PixelPipelineSetup& setup);
 // nothing drawn, when the planes do not carry what the stages read (a
 // texture coordinate component that is no plane, a diffuse color neither
 // all planes nor all constant). *passed: the pixels that passed every test.
-bool ShadeTextureFillRasterQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
-                                 const MergePrimitive& primitive, const RasterQuad* quads, unsigned count,
-                                 uint64_t* passed);
+// `path` is FillMergePathOf(setup.merger), which the caller has at hand.
+bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& setup,
+                                 const TriangleInterpolants& planes, const MergePrimitive& primitive,
+                                 const RasterQuad* quads, unsigned count, uint64_t* passed);
 
 }  // namespace soft9
