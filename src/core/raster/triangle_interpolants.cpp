@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -188,9 +189,14 @@ void InterpolatePerspective(const TriangleInterpolants& planes, const Quad4& pix
 #if defined(__SSE2__)
 using Lanes = __m128;
 inline Lanes LoadLanes(const Quad4& values) { return _mm_loadu_ps(values.v); }
+static_assert(offsetof(AttributePlane, ddx) == offsetof(AttributePlane, atOrigin) + sizeof(float),
+              "EvaluateInto loads atOrigin and ddx together");
 inline void EvaluateInto(const AttributePlane& plane, Lanes x, Lanes y, float* out) {
-    const __m128 value = _mm_add_ps(_mm_add_ps(_mm_set1_ps(plane.atOrigin), _mm_mul_ps(_mm_set1_ps(plane.ddx), x)),
-                                    _mm_mul_ps(_mm_set1_ps(plane.ddy), y));
+    // atOrigin and ddx in one 8-byte load, each broadcast by one shuffle.
+    const __m128i pair = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&plane.atOrigin));
+    const __m128 atOrigin = _mm_castsi128_ps(_mm_shuffle_epi32(pair, 0x00));
+    const __m128 ddx = _mm_castsi128_ps(_mm_shuffle_epi32(pair, 0x55));
+    const __m128 value = _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x)), _mm_mul_ps(_mm_set1_ps(plane.ddy), y));
     _mm_storeu_ps(out, value);
 }
 #else
@@ -207,7 +213,14 @@ void InterpolateQuad(const TriangleInterpolants& planes, int32_t quadX, int32_t 
     const float dx = static_cast<float>(quadX - planes.originX), dy = static_cast<float>(quadY - planes.originY);
     const Quad4 pixelX{{dx, dx + 1.0f, dx, dx + 1.0f}};
     const Quad4 pixelY{{dy, dy, dy + 1.0f, dy + 1.0f}};
+#if defined(__SSE2__)
+    // The same lanes as pixelX and pixelY: dx + 0 is dx bit for bit (a
+    // converted integer is never -0).
+    const Lanes x = _mm_add_ps(_mm_set1_ps(dx), _mm_setr_ps(0.0f, 1.0f, 0.0f, 1.0f));
+    const Lanes y = _mm_add_ps(_mm_set1_ps(dy), _mm_setr_ps(0.0f, 0.0f, 1.0f, 1.0f));
+#else
     const Lanes x = LoadLanes(pixelX), y = LoadLanes(pixelY);
+#endif
     EvaluateInto(planes.z, x, y, out->z);
     if (planes.readsRhw) EvaluateInto(planes.rhw, x, y, out->rhw);
     if (planes.unitWeight) {
@@ -224,6 +237,61 @@ void InterpolateQuad(const TriangleInterpolants& planes, int32_t quadX, int32_t 
         float* row = out->varying[planes.constantComponent[j]];
         for (unsigned i = 0; i < 4; ++i) row[i] = value;
     }
+}
+
+void InterpolateQuads(const TriangleInterpolants& planes, const int32_t* quadX, const int32_t* quadY, unsigned count,
+                      QuadInterpolants* out) {
+#if defined(__SSE2__)
+    // Plane by plane over a chunk of quads: each plane's three values are
+    // broadcast once per chunk instead of once per quad; every value is
+    // InterpolateQuad's, (atOrigin + ddx * x) + ddy * y, (v * q) / q as
+    // v * (1 / q) with q clamped below by minimumWeight (q > min ? q : min
+    // is MAXPS(q, min)).
+    constexpr unsigned kChunk = 64;
+    __m128 x[kChunk], y[kChunk], inverseQ[kChunk];
+    const __m128 stepX = _mm_setr_ps(0.0f, 1.0f, 0.0f, 1.0f), stepY = _mm_setr_ps(0.0f, 0.0f, 1.0f, 1.0f);
+    for (unsigned first = 0; first < count; first += kChunk) {
+        const unsigned n = count - first < kChunk ? count - first : kChunk;
+        QuadInterpolants* const quads = out + first;
+        for (unsigned q = 0; q < n; ++q) {
+            // dx + 0 is dx bit for bit (a converted integer is never -0).
+            x[q] = _mm_add_ps(_mm_set1_ps(static_cast<float>(quadX[first + q] - planes.originX)), stepX);
+            y[q] = _mm_add_ps(_mm_set1_ps(static_cast<float>(quadY[first + q] - planes.originY)), stepY);
+        }
+        const auto evaluate = [&](const AttributePlane& plane, auto&& store) {
+            const __m128 atOrigin = _mm_set1_ps(plane.atOrigin), ddx = _mm_set1_ps(plane.ddx);
+            const __m128 ddy = _mm_set1_ps(plane.ddy);
+            for (unsigned q = 0; q < n; ++q)
+                store(q, _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x[q])), _mm_mul_ps(ddy, y[q])));
+        };
+        evaluate(planes.z, [&](unsigned q, __m128 v) { _mm_storeu_ps(quads[q].z, v); });
+        if (planes.readsRhw) evaluate(planes.rhw, [&](unsigned q, __m128 v) { _mm_storeu_ps(quads[q].rhw, v); });
+        const unsigned perspectiveCount = planes.perspectiveCount;
+        if (planes.unitWeight) {
+            for (unsigned j = 0; j < perspectiveCount; ++j) {
+                const unsigned row = planes.perspectiveComponent[j];
+                evaluate(planes.perspective[j], [&](unsigned q, __m128 v) { _mm_storeu_ps(quads[q].varying[row], v); });
+            }
+        } else if (perspectiveCount != 0) {
+            const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
+            evaluate(planes.weight,
+                     [&](unsigned q, __m128 v) { inverseQ[q] = _mm_div_ps(one, _mm_max_ps(v, minimumWeight)); });
+            for (unsigned j = 0; j < perspectiveCount; ++j) {
+                const unsigned row = planes.perspectiveComponent[j];
+                evaluate(planes.perspective[j], [&](unsigned q, __m128 v) {
+                    _mm_storeu_ps(quads[q].varying[row], _mm_mul_ps(v, inverseQ[q]));
+                });
+            }
+        }
+        for (unsigned j = 0; j < planes.constantCount; ++j) {
+            const __m128 value = _mm_set1_ps(planes.constant[j]);
+            const unsigned row = planes.constantComponent[j];
+            for (unsigned q = 0; q < n; ++q) _mm_storeu_ps(quads[q].varying[row], value);
+        }
+    }
+#else
+    for (unsigned q = 0; q < count; ++q) InterpolateQuad(planes, quadX[q], quadY[q], &out[q]);
+#endif
 }
 
 }  // namespace soft9

@@ -1,8 +1,15 @@
 #include "core/render/pixel_pipeline.h"
 
+#include "core/render/pixel_pipeline_diffuse_fill.h"
+#include "core/render/pixel_pipeline_fill_merge.h"
+#include "core/render/pixel_pipeline_texture_fill.h"
 #include "core/raster/quad_simd.h"
 
 #include <algorithm>
+
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 namespace soft9 {
 
@@ -17,9 +24,49 @@ void ColorsFromVarying(const QuadInterpolants& quad, unsigned slot, StageColors*
     SaturateFour(quad.varying[slot * 4 + 3], out->a);
 }
 
+// Four floats, in one register where there is SSE2 (std::copy of four
+// becomes a memcpy call).
+inline void CopyFour(const float* in, float* out) {
+#if defined(__SSE2__)
+    _mm_storeu_ps(out, _mm_loadu_ps(in));
+#else
+    for (unsigned i = 0; i < 4; ++i) out[i] = in[i];
+#endif
+}
+
+// The sampler's texels (one Float4 per pixel) as the cascade's channels:
+// a 4x4 transpose, moves only.
+void TexelsToStageColors(const Float4 (&texels)[4], StageColors* out) {
+    static_assert(sizeof(Float4) == 4 * sizeof(float), "Float4 is four packed floats");
+#if defined(__SSE2__)
+    __m128 row0 = _mm_loadu_ps(&texels[0].r), row1 = _mm_loadu_ps(&texels[1].r);
+    __m128 row2 = _mm_loadu_ps(&texels[2].r), row3 = _mm_loadu_ps(&texels[3].r);
+    _MM_TRANSPOSE4_PS(row0, row1, row2, row3);
+    _mm_storeu_ps(out->r, row0);
+    _mm_storeu_ps(out->g, row1);
+    _mm_storeu_ps(out->b, row2);
+    _mm_storeu_ps(out->a, row3);
+#else
+    for (unsigned i = 0; i < 4; ++i) {
+        out->r[i] = texels[i].r;
+        out->g[i] = texels[i].g;
+        out->b[i] = texels[i].b;
+        out->a[i] = texels[i].a;
+    }
+#endif
+}
+
 void SampleStage(const StageSampling& sampling, const QuadInterpolants& quad, unsigned stage,
                  const StageColors* perturbingTexel, const BumpEnvironment* bump, StageColors* out) {
     const unsigned slot = kVaryingTexCoord0 + stage;
+    Float4 texels[4];
+    if (!sampling.projected && !perturbingTexel) {
+        // The coordinates as interpolated: straight from the quad's rows.
+        SampleQuad(sampling.sampler, quad.varying[slot * 4 + 0], quad.varying[slot * 4 + 1],
+                   quad.varying[slot * 4 + 2], texels);
+        TexelsToStageColors(texels, out);
+        return;
+    }
     float u[4], v[4], w[4];
     for (unsigned i = 0; i < 4; ++i) {
         u[i] = quad.varying[slot * 4 + 0][i];
@@ -36,14 +83,8 @@ void SampleStage(const StageSampling& sampling, const QuadInterpolants& quad, un
         }
     }
     if (perturbingTexel) PerturbBumpCoordinates(*bump, *perturbingTexel, u, v);
-    Float4 texels[4];
     SampleQuad(sampling.sampler, u, v, w, texels);
-    for (unsigned i = 0; i < 4; ++i) {
-        out->r[i] = texels[i].r;
-        out->g[i] = texels[i].g;
-        out->b[i] = texels[i].b;
-        out->a[i] = texels[i].a;
-    }
+    TexelsToStageColors(texels, out);
 }
 
 // The fragments of a quad before the pixel stage's color: position,
@@ -118,6 +159,8 @@ void ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primi
     const bool plainSelection = stages.singleSelection && !setup.specularEnable;
     const StageColors* selectedColor = plainSelection ? SelectedStageSource(stages, inputs, false) : nullptr;
     const StageColors* selectedAlpha = plainSelection ? SelectedStageSource(stages, inputs, true) : nullptr;
+    // The cascade resolved once for the batch (its inputs stay put).
+    PreparedTextureStageCascade cascade(stages, inputs);
     for (unsigned q = 0; q < count; ++q) {
         const QuadInterpolants& quad = quads[q];
         ColorsFromVarying(quad, kVaryingDiffuse, &diffuse);
@@ -141,14 +184,16 @@ void ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primi
             ClampUnitFour(selectedColor->b, out.b);
             ClampUnitFour(selectedAlpha->a, out.a);
         } else {
-            RunTextureStageCascade(stages, inputs, color);
-            if (setup.specularEnable) AddSpecularColor(specular, color);
-            for (unsigned i = 0; i < 4; ++i) {
-                out.r[i] = color.r[i];
-                out.g[i] = color.g[i];
-                out.b[i] = color.b[i];
-                out.a[i] = color.a[i];
+            const StageColors* result = &cascade.Run();
+            if (setup.specularEnable) {
+                color = *result;
+                AddSpecularColor(specular, color);
+                result = &color;
             }
+            CopyFour(result->r, out.r);
+            CopyFour(result->g, out.g);
+            CopyFour(result->b, out.b);
+            CopyFour(result->a, out.a);
         }
         // Fixed function writes the same color to every render target.
         for (unsigned t = 1; t < setup.merger.targetCount; ++t) fragments.color[t] = fragments.color[0];
@@ -182,10 +227,54 @@ bool MergerReadsEyeW(const PixelPipelineSetup& setup) {
 
 void ShadeQuads(const PixelPipelineSetup& setup, const MergePrimitive& primitive, const QuadInterpolants* quads,
                 const int32_t* quadX, const int32_t* quadY, const uint32_t* coverage, unsigned count) {
+    const DiffuseFillPath fused = DiffuseFillPathOf(setup);
+    if (fused != DiffuseFillPath::None) {
+        const uint64_t passed = ShadeDiffuseFillQuads(fused, setup, primitive, quads, quadX, quadY, coverage, count);
+        if (setup.occlusionSamples && passed) setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
+        return;
+    }
+    ShadeQuadsGeneral(setup, primitive, quads, quadX, quadY, coverage, count);
+}
+
+void ShadeQuadsGeneral(const PixelPipelineSetup& setup, const MergePrimitive& primitive,
+                       const QuadInterpolants* quads, const int32_t* quadX, const int32_t* quadY,
+                       const uint32_t* coverage, unsigned count) {
     OcclusionTally tally(setup);
     ShadeQuadsWith(setup, primitive, quads, quadX, quadY, coverage, count, [&](unsigned, QuadFragments& fragments) {
         tally.Add(MergeQuad(setup.merger, primitive, &fragments));
     });
+}
+
+void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                        const MergePrimitive& primitive, const RasterQuad* quads, unsigned count) {
+    // Both fused paths are fixed function and need the fused merge: cheap
+    // tests first for the draws that take neither (shaders, fog, alpha test,
+    // other targets or blends).
+    const FillMergePath merge = setup.shader.program ? FillMergePath::None : FillMergePathOf(setup.merger);
+    if (merge != FillMergePath::None) {
+        const bool diffuse = merge != FillMergePath::BlendArgbAlphaOne && DiffuseFillStages(setup);
+        uint64_t passed = 0;
+        if (diffuse ? ShadeDiffuseFillRasterQuads(merge, setup, planes, primitive, quads, count, &passed)
+                    : ShadeTextureFillRasterQuads(merge, setup, planes, primitive, quads, count, &passed)) {
+            if (setup.occlusionSamples && passed)
+                setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
+            return;
+        }
+    }
+    QuadInterpolants interpolated[kRasterQuadBatch];
+    int32_t xs[kRasterQuadBatch], ys[kRasterQuadBatch];
+    uint32_t coverage[kRasterQuadBatch];
+    for (unsigned first = 0; first < count; first += kRasterQuadBatch) {
+        const unsigned n = std::min(kRasterQuadBatch, count - first);
+        for (unsigned i = 0; i < n; ++i) {
+            const RasterQuad& quad = quads[first + i];
+            xs[i] = quad.x;
+            ys[i] = quad.y;
+            coverage[i] = quad.coverage;
+        }
+        InterpolateQuads(planes, xs, ys, n, interpolated);
+        ShadeQuads(setup, primitive, interpolated, xs, ys, coverage, n);
+    }
 }
 
 void ShadeQuadsCoverageAlpha(const PixelPipelineSetup& setup, const MergePrimitive& primitive,

@@ -1,0 +1,201 @@
+#include "core/render/pixel_pipeline_diffuse_fill.h"
+
+#include "core/raster/argb_quad_simd.h"
+
+namespace soft9 {
+
+#if defined(__SSE2__)
+
+bool DiffuseFillStages(const PixelPipelineSetup& setup) {
+    const TextureStageSetup& stages = setup.stages;
+    if (setup.shader.program || !stages.singleSelection || setup.specularEnable || stages.textureReadMask != 0)
+        return false;
+    // Both selections read the interpolated diffuse color.
+    StageColors probe;
+    TextureStageQuadInputs inputs;
+    inputs.diffuse = &probe;
+    inputs.specular = &probe + 1;  // any other address: never the diffuse one
+    return SelectedStageSource(stages, inputs, false) == &probe && SelectedStageSource(stages, inputs, true) == &probe;
+}
+
+DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup& setup) {
+    if (!DiffuseFillStages(setup)) return DiffuseFillPath::None;
+    const FillMergePath path = FillMergePathOf(setup.merger);
+    return path == FillMergePath::BlendArgbAlphaOne ? DiffuseFillPath::None : path;  // not on this path
+}
+
+namespace {
+
+bool NeedsTests(const PixelPipelineSetup& setup) { return FillNeedsTests(setup.merger, setup.occlusionSamples); }
+
+inline unsigned CountPixels(QuadMask mask) { return unsigned(__builtin_popcount(mask)); }
+
+// Tests: a depth/stencil test runs or an occlusion query counts (false:
+// neither, and the loop has no per-quad branch for them).
+template <bool HasAlpha, bool Blend, bool Tests>
+uint64_t ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primitive,
+                        const QuadInterpolants* quads, const int32_t* quadX, const int32_t* quadY,
+                        const uint32_t* coverage, unsigned count) {
+    const bool counting = Tests && setup.occlusionSamples != nullptr;
+    uint64_t passed = 0;
+    for (unsigned q = 0; q < count; ++q) {
+        const QuadMask live = coverage[q] & kFullQuad;
+        if (!live) continue;
+        const float(*diffuse)[4] = quads[q].varying + kVaryingDiffuse * 4;
+        const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests>(
+            setup.merger, primitive, unsigned(quadX[q]), unsigned(quadY[q]), live, quads[q].z,
+            SaturateLanes(_mm_loadu_ps(diffuse[0])), SaturateLanes(_mm_loadu_ps(diffuse[1])),
+            SaturateLanes(_mm_loadu_ps(diffuse[2])), SaturateLanes(_mm_loadu_ps(diffuse[3])));
+        if (counting) passed += CountPixels(written);
+    }
+    return passed;
+}
+
+using PlaneLanes = FillPlaneLanes;
+
+template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests>
+uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                              const MergePrimitive& primitive, const AttributePlane* const* diffuse,
+                              const RasterQuad* quads, unsigned count) {
+    const bool counting = Tests && setup.occlusionSamples != nullptr;
+    const bool readsZ = Tests && setup.merger.depthStencil.run != nullptr;
+    PlaneLanes z(planes.z), weight(planes.weight);
+    PlaneLanes r(*diffuse[0]), g(*diffuse[1]), b(*diffuse[2]), a(*diffuse[3]);
+    const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
+    // Pixel i of a quad is (x + (i & 1), y + (i >> 1)): dx + 0 is dx bit for
+    // bit (a converted integer is never -0), so these are InterpolateQuad's
+    // {dx, dx + 1, dx, dx + 1} and {dy, dy, dy + 1, dy + 1}.
+    const __m128 stepX = _mm_setr_ps(0.0f, 1.0f, 0.0f, 1.0f), stepY = _mm_setr_ps(0.0f, 0.0f, 1.0f, 1.0f);
+    uint64_t passed = 0;
+    bool haveRow = false;
+    int32_t rowY = 0;
+    for (unsigned q = 0; q < count; ++q) {
+        const RasterQuad& quad = quads[q];
+        const QuadMask live = quad.coverage & kFullQuad;
+        if (!live) continue;
+        if (!haveRow || quad.y != rowY) {
+            haveRow = true;
+            rowY = quad.y;
+            const __m128 y = _mm_add_ps(_mm_set1_ps(static_cast<float>(quad.y - planes.originY)), stepY);
+            r.Row(y);
+            g.Row(y);
+            b.Row(y);
+            a.Row(y);
+            if (readsZ) z.Row(y);
+            if constexpr (!UnitWeight) weight.Row(y);
+        }
+        const __m128 x = _mm_add_ps(_mm_set1_ps(static_cast<float>(quad.x - planes.originX)), stepX);
+        alignas(16) float depth[kQuadPixels];
+        if (readsZ) _mm_store_ps(depth, z.At(x));
+        __m128 vr = r.At(x), vg = g.At(x), vb = b.At(x), va = a.At(x);
+        if constexpr (!UnitWeight) {
+            // InterpolatePerspective: q clamped to minimumWeight (q > min ?
+            // q : min is MAXPS(q, min)), then v * (1 / q).
+            const __m128 inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x), minimumWeight));
+            vr = _mm_mul_ps(vr, inverseQ);
+            vg = _mm_mul_ps(vg, inverseQ);
+            vb = _mm_mul_ps(vb, inverseQ);
+            va = _mm_mul_ps(va, inverseQ);
+        }
+        const QuadMask written =
+            MergeFillQuad<HasAlpha, Blend, Tests>(setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live,
+                                              depth, SaturateLanes(vr), SaturateLanes(vg), SaturateLanes(vb),
+                                              SaturateLanes(va));
+        if (counting) passed += CountPixels(written);
+    }
+    return passed;
+}
+
+template <bool HasAlpha, bool Blend>
+uint64_t ShadeQuadsTested(const PixelPipelineSetup& setup, const MergePrimitive& primitive,
+                          const QuadInterpolants* quads, const int32_t* quadX, const int32_t* quadY,
+                          const uint32_t* coverage, unsigned count) {
+    return NeedsTests(setup)
+               ? ShadeQuadsWith<HasAlpha, Blend, true>(setup, primitive, quads, quadX, quadY, coverage, count)
+               : ShadeQuadsWith<HasAlpha, Blend, false>(setup, primitive, quads, quadX, quadY, coverage, count);
+}
+
+template <bool HasAlpha, bool Blend>
+uint64_t ShadeRasterQuadsWeighted(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                                  const MergePrimitive& primitive, const AttributePlane* const* diffuse,
+                                  const RasterQuad* quads, unsigned count) {
+    const bool tests = NeedsTests(setup);
+    if (planes.unitWeight) {
+        return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, true, true>(setup, planes, primitive, diffuse, quads, count)
+                     : ShadeRasterQuadsWith<HasAlpha, Blend, true, false>(setup, planes, primitive, diffuse, quads, count);
+    }
+    return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, false, true>(setup, planes, primitive, diffuse, quads, count)
+                 : ShadeRasterQuadsWith<HasAlpha, Blend, false, false>(setup, planes, primitive, diffuse, quads, count);
+}
+
+}  // namespace
+
+uint64_t ShadeDiffuseFillQuads(DiffuseFillPath path, const PixelPipelineSetup& setup,
+                               const MergePrimitive& primitive, const QuadInterpolants* quads, const int32_t* quadX,
+                               const int32_t* quadY, const uint32_t* coverage, unsigned count) {
+    switch (path) {
+        case DiffuseFillPath::BlendArgb:
+            return ShadeQuadsTested<true, true>(setup, primitive, quads, quadX, quadY, coverage, count);
+        case DiffuseFillPath::BlendXrgb:
+            return ShadeQuadsTested<false, true>(setup, primitive, quads, quadX, quadY, coverage, count);
+        case DiffuseFillPath::WriteArgb:
+            return ShadeQuadsTested<true, false>(setup, primitive, quads, quadX, quadY, coverage, count);
+        case DiffuseFillPath::WriteXrgb:
+            return ShadeQuadsTested<false, false>(setup, primitive, quads, quadX, quadY, coverage, count);
+        case DiffuseFillPath::None:
+        case DiffuseFillPath::BlendArgbAlphaOne: break;
+    }
+    return 0;
+}
+
+bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup& setup,
+                                 const TriangleInterpolants& planes, const MergePrimitive& primitive,
+                                 const RasterQuad* quads, unsigned count, uint64_t* passed) {
+    // Rasterization reads z only when a test runs, InterpolateQuad's other
+    // rows (rhw, the constant components) are not read on this path.
+    const AttributePlane* diffuse[4] = {nullptr, nullptr, nullptr, nullptr};
+    for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
+        const unsigned component = planes.perspectiveComponent[j];
+        if (component / 4 == kVaryingDiffuse) diffuse[component % 4] = &planes.perspective[j];
+    }
+    for (const AttributePlane* plane : diffuse) {
+        if (!plane) return false;
+    }
+    switch (path) {
+        case DiffuseFillPath::BlendArgb:
+            *passed = ShadeRasterQuadsWeighted<true, true>(setup, planes, primitive, diffuse, quads, count);
+            return true;
+        case DiffuseFillPath::BlendXrgb:
+            *passed = ShadeRasterQuadsWeighted<false, true>(setup, planes, primitive, diffuse, quads, count);
+            return true;
+        case DiffuseFillPath::WriteArgb:
+            *passed = ShadeRasterQuadsWeighted<true, false>(setup, planes, primitive, diffuse, quads, count);
+            return true;
+        case DiffuseFillPath::WriteXrgb:
+            *passed = ShadeRasterQuadsWeighted<false, false>(setup, planes, primitive, diffuse, quads, count);
+            return true;
+        case DiffuseFillPath::None:
+        case DiffuseFillPath::BlendArgbAlphaOne: break;
+    }
+    return false;
+}
+
+#else  // no SSE2: the general path everywhere
+
+DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup&) { return DiffuseFillPath::None; }
+
+bool DiffuseFillStages(const PixelPipelineSetup&) { return false; }
+
+uint64_t ShadeDiffuseFillQuads(DiffuseFillPath, const PixelPipelineSetup&, const MergePrimitive&,
+                               const QuadInterpolants*, const int32_t*, const int32_t*, const uint32_t*, unsigned) {
+    return 0;
+}
+
+bool ShadeDiffuseFillRasterQuads(DiffuseFillPath, const PixelPipelineSetup&, const TriangleInterpolants&,
+                                 const MergePrimitive&, const RasterQuad*, unsigned, uint64_t*) {
+    return false;
+}
+
+#endif
+
+}  // namespace soft9
