@@ -51,6 +51,12 @@ struct TriangleShading {
 template <bool Multisample>
 void ShadeRasterQuads(const PixelPipelineSetup& setup, const TriangleShading& triangle, const RasterQuad* quads,
                       unsigned count) {
+    if constexpr (!Multisample) {
+        // Interpolation and shading per batch (the fused fill paths evaluate
+        // the planes in registers, with no QuadInterpolants in between).
+        ShadeTriangleQuads(setup, triangle.interpolants, triangle.merge, quads, count);
+        return;
+    }
     QuadInterpolants interpolated[kRasterQuadBatch];
     int32_t xs[kRasterQuadBatch], ys[kRasterQuadBatch];
     uint32_t coverage[kRasterQuadBatch];

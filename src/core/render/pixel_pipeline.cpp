@@ -6,6 +6,7 @@
 #include "core/raster/quad_simd.h"
 
 #include <algorithm>
+#include <cstddef>
 
 #if defined(__SSE2__)
 #include <xmmintrin.h>
@@ -34,37 +35,17 @@ inline void CopyFour(const float* in, float* out) {
 #endif
 }
 
-// The sampler's texels (one Float4 per pixel) as the cascade's channels:
-// a 4x4 transpose, moves only.
-void TexelsToStageColors(const Float4 (&texels)[4], StageColors* out) {
-    static_assert(sizeof(Float4) == 4 * sizeof(float), "Float4 is four packed floats");
-#if defined(__SSE2__)
-    __m128 row0 = _mm_loadu_ps(&texels[0].r), row1 = _mm_loadu_ps(&texels[1].r);
-    __m128 row2 = _mm_loadu_ps(&texels[2].r), row3 = _mm_loadu_ps(&texels[3].r);
-    _MM_TRANSPOSE4_PS(row0, row1, row2, row3);
-    _mm_storeu_ps(out->r, row0);
-    _mm_storeu_ps(out->g, row1);
-    _mm_storeu_ps(out->b, row2);
-    _mm_storeu_ps(out->a, row3);
-#else
-    for (unsigned i = 0; i < 4; ++i) {
-        out->r[i] = texels[i].r;
-        out->g[i] = texels[i].g;
-        out->b[i] = texels[i].b;
-        out->a[i] = texels[i].a;
-    }
-#endif
-}
-
 void SampleStage(const StageSampling& sampling, const QuadInterpolants& quad, unsigned stage,
                  const StageColors* perturbingTexel, const BumpEnvironment* bump, StageColors* out) {
     const unsigned slot = kVaryingTexCoord0 + stage;
-    Float4 texels[4];
+    // The sampler writes StageColors' channel rows (SampleQuadChannels).
+    static_assert(offsetof(StageColors, g) == kTextureStageLanes * sizeof(float) &&
+                      offsetof(StageColors, a) == 3 * kTextureStageLanes * sizeof(float),
+                  "StageColors is four channel rows of the quad's lanes");
     if (!sampling.projected && !perturbingTexel) {
         // The coordinates as interpolated: straight from the quad's rows.
-        SampleQuad(sampling.sampler, quad.varying[slot * 4 + 0], quad.varying[slot * 4 + 1],
-                   quad.varying[slot * 4 + 2], texels);
-        TexelsToStageColors(texels, out);
+        SampleQuadChannels(sampling.sampler, quad.varying[slot * 4 + 0], quad.varying[slot * 4 + 1],
+                           quad.varying[slot * 4 + 2], out->r, kTextureStageLanes);
         return;
     }
     float u[4], v[4], w[4];
@@ -83,8 +64,7 @@ void SampleStage(const StageSampling& sampling, const QuadInterpolants& quad, un
         }
     }
     if (perturbingTexel) PerturbBumpCoordinates(*bump, *perturbingTexel, u, v);
-    SampleQuad(sampling.sampler, u, v, w, texels);
-    TexelsToStageColors(texels, out);
+    SampleQuadChannels(sampling.sampler, u, v, w, out->r, kTextureStageLanes);
 }
 
 // The fragments of a quad before the pixel stage's color: position,

@@ -146,18 +146,6 @@ template <unsigned C, bool Modulate>
     }
 }
 
-// SampleQuad's texels (one Float4 per pixel) as the cascade's channels: a
-// 4x4 transpose, moves only (as the general path's SampleStage).
-[[gnu::always_inline]] inline void StoreTexels(const Float4 (&texels)[4], StageColors* out) {
-    __m128 row0 = _mm_loadu_ps(&texels[0].r), row1 = _mm_loadu_ps(&texels[1].r);
-    __m128 row2 = _mm_loadu_ps(&texels[2].r), row3 = _mm_loadu_ps(&texels[3].r);
-    _MM_TRANSPOSE4_PS(row0, row1, row2, row3);
-    _mm_store_ps(out->r, row0);
-    _mm_store_ps(out->g, row1);
-    _mm_store_ps(out->b, row2);
-    _mm_store_ps(out->a, row3);
-}
-
 const AttributePlane* PerspectivePlane(const TriangleInterpolants& planes, unsigned component) {
     for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
         if (planes.perspectiveComponent[j] == component) return &planes.perspective[j];
@@ -231,9 +219,9 @@ uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleIn
                 _mm_store_ps(coordinates[0], interpolate(stage.coordinate[0]));
                 _mm_store_ps(coordinates[1], interpolate(stage.coordinate[1]));
                 if (stage.coordinateCount == 3) _mm_store_ps(coordinates[2], interpolate(stage.coordinate[2]));
-                Float4 texels[4];
-                SampleQuad(*stage.sampler, coordinates[0], coordinates[1], coordinates[2], texels);
-                StoreTexels(texels, &registers.texel);
+                // Channel-split: the sampler writes StageColors' rows.
+                SampleQuadChannels(*stage.sampler, coordinates[0], coordinates[1], coordinates[2],
+                                   registers.texel.r, kTextureStageLanes);
             }
             RunFillOperations(stage, current);
         }
