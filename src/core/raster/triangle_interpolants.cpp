@@ -80,8 +80,10 @@ void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v
                                TriangleInterpolants* out) {
     // The pixel nearest the first vertex: plane values there stay close to
     // the vertex values, which keeps float evaluation accurate.
-    out->originX = static_cast<int32_t>(FloorDivide(edges.x[0] + kSubPixelScale / 2, kSubPixelScale));
-    out->originY = static_cast<int32_t>(FloorDivide(edges.y[0] + kSubPixelScale / 2, kSubPixelScale));
+    // floor((x + 128) / 256) as an arithmetic shift (FloorDivide's value
+    // without its division; triangle_setup.cpp's FloorToPixel).
+    out->originX = static_cast<int32_t>((edges.x[0] + kSubPixelScale / 2) >> kSubPixelBits);
+    out->originY = static_cast<int32_t>((edges.y[0] + kSubPixelScale / 2) >> kSubPixelBits);
     const PlaneSolver solver(edges, out->originX, out->originY);
 #if defined(__SSE2__)
     solver.SolvePair(_mm_set_pd(v0.rhw, v0.z), _mm_set_pd(v1.rhw, v1.z), _mm_set_pd(v2.rhw, v2.z), &out->z, &out->rhw);

@@ -8,7 +8,13 @@ namespace {
 
 bool InRasterRange(float coordinate) { return std::fabs(coordinate) <= kMaxRasterCoordinate; }  // false for NaN
 
-int64_t CeilDiv(int64_t n, int64_t d) { return -FloorDivide(-n, d); }
+// floor(n / 256) and ceil(n / 256) for any sign of n: an arithmetic shift
+// right by kSubPixelBits is the floor (GCC, Clang and MSVC shift signed
+// values arithmetically), the same integers FloorDivide gives without its
+// division and remainder fix-up.
+static_assert((int64_t{-1} >> 1) == -1, "arithmetic right shift of negative values");
+int64_t FloorToPixel(int64_t n) { return n >> kSubPixelBits; }
+int64_t CeilToPixel(int64_t n) { return (n + kSubPixelScale - 1) >> kSubPixelBits; }
 
 // The edge from (ax, ay) to (bx, by) of a triangle whose interior is on the
 // side where E > 0. Top-left classification (seed line 190): the edge is a
@@ -75,27 +81,35 @@ bool SetupEdgesAndBounds(const ScreenVertex& v0, const ScreenVertex& v1, const S
     // The edges in the order that puts the interior on the E > 0 side: the
     // given order for a clockwise triangle, reversed otherwise.
     // Edge i runs from vertex from[i] to vertex to[i].
-    static constexpr unsigned kClockwiseFrom[3] = {0, 1, 2}, kClockwiseTo[3] = {1, 2, 0};
-    static constexpr unsigned kCounterclockwiseFrom[3] = {0, 2, 1}, kCounterclockwiseTo[3] = {2, 1, 0};
-    const unsigned* from = out->clockwise ? kClockwiseFrom : kCounterclockwiseFrom;
-    const unsigned* to = out->clockwise ? kClockwiseTo : kCounterclockwiseTo;
-    for (unsigned i = 0; i < 3; ++i) out->edge[i] = MakeEdge(x[from[i]], y[from[i]], x[to[i]], y[to[i]]);
+    // Clockwise: 0->1, 1->2, 2->0; counterclockwise: 0->2, 2->1, 1->0
+    // (written out: a table lookup per corner cost more than the edges).
+    if (out->clockwise) {
+        out->edge[0] = MakeEdge(x[0], y[0], x[1], y[1]);
+        out->edge[1] = MakeEdge(x[1], y[1], x[2], y[2]);
+        out->edge[2] = MakeEdge(x[2], y[2], x[0], y[0]);
+    } else {
+        out->edge[0] = MakeEdge(x[0], y[0], x[2], y[2]);
+        out->edge[1] = MakeEdge(x[2], y[2], x[1], y[1]);
+        out->edge[2] = MakeEdge(x[1], y[1], x[0], y[0]);
+    }
     const int64_t minX = std::min({x[0], x[1], x[2]}), maxX = std::max({x[0], x[1], x[2]});
     const int64_t minY = std::min({y[0], y[1], y[2]}), maxY = std::max({y[0], y[1], y[2]});
     const int64_t spread = std::max(maxX - minX, maxY - minY);
-    out->extent = static_cast<int32_t>((spread + kSubPixelScale - 1) / kSubPixelScale);
+    out->extent = static_cast<int32_t>(CeilToPixel(spread));
     // Pixel centres px * 256 in [minX, maxX]: ceil(minX / 256) .. floor(maxX / 256).
-    out->bounds.x0 = static_cast<int32_t>(CeilDiv(minX, kSubPixelScale));
-    out->bounds.y0 = static_cast<int32_t>(CeilDiv(minY, kSubPixelScale));
-    out->bounds.x1 = static_cast<int32_t>(FloorDivide(maxX, kSubPixelScale) + 1);
-    out->bounds.y1 = static_cast<int32_t>(FloorDivide(maxY, kSubPixelScale) + 1);
+    out->bounds.x0 = static_cast<int32_t>(CeilToPixel(minX));
+    out->bounds.y0 = static_cast<int32_t>(CeilToPixel(minY));
+    out->bounds.x1 = static_cast<int32_t>(FloorToPixel(maxX) + 1);
+    out->bounds.y1 = static_cast<int32_t>(FloorToPixel(maxY) + 1);
     // A horizontal edge bounds rows, and the bounds already say the same for
     // a top edge (its row is the first). A bottom edge on a row of pixel
     // centres keeps that row out (seed line 194: the bottom edge is not
     // drawn); the row touches the triangle nowhere else. So the rasterizer
     // needs to walk only the edges that bound columns.
-    for (const EdgeFunction& edge : out->edge) {
-        if (edge.a == 0 && edge.b < 0 && edge.originY == maxY && maxY % kSubPixelScale == 0) --out->bounds.y1;
+    if ((maxY & (kSubPixelScale - 1)) == 0) {  // maxY % 256 == 0, for either sign
+        for (const EdgeFunction& edge : out->edge) {
+            if (edge.a == 0 && edge.b < 0 && edge.originY == maxY) --out->bounds.y1;
+        }
     }
     return true;
 }
