@@ -16,8 +16,6 @@ namespace {
 
 Vec4 ToVec4(const D3DCOLORVALUE& c) { return {c.r, c.g, c.b, c.a}; }
 
-// Component-wise product of two colors.
-Vec4 Modulate(Vec4 a, Vec4 b) { return {a.x * b.x, a.y * b.y, a.z * b.z, a.w * b.w}; }
 
 // Clamps to [0, 1]. NaN becomes 0 (the comparisons are false for NaN): an
 // infinite attenuation (all three Attenuation* zero) multiplied by a zero
@@ -36,6 +34,38 @@ Vec4 Saturate(Vec4 c) {
 #else
 float Saturate(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 Vec4 Saturate(Vec4 c) { return {Saturate(c.x), Saturate(c.y), Saturate(c.z), Saturate(c.w)}; }
+#endif
+
+// The per-light sums and the final color arithmetic, four channels at once:
+// in SSE2 each lane's product and sum is the scalar one (MULPS / ADDPS are
+// IEEE single-precision operations lane by lane), so the colors are the
+// scalar form's bit for bit; g++ -O2 otherwise keeps the Vec4s scalar and
+// moves them through memory.
+#if defined(__SSE2__)
+using Color = __m128;
+Color LoadColor(const Vec4& c) { return _mm_loadu_ps(&c.x); }
+Color ZeroColor() { return _mm_setzero_ps(); }
+Color AddColors(Color a, Color b) { return _mm_add_ps(a, b); }
+Color ModulateColors(Color a, Color b) { return _mm_mul_ps(a, b); }
+// sum + c * s, each channel.
+Color AddScaled(Color sum, const Vec4& c, float s) { return _mm_add_ps(sum, _mm_mul_ps(LoadColor(c), _mm_set1_ps(s))); }
+// (c.x, c.y, c.z, w).
+Vec4 StoreRgb(Color c, float w) {
+    Vec4 out;
+    _mm_storeu_ps(&out.x, c);
+    out.w = w;
+    return out;
+}
+#else
+// Component-wise product of two colors.
+Vec4 Modulate(Vec4 a, Vec4 b) { return {a.x * b.x, a.y * b.y, a.z * b.z, a.w * b.w}; }
+using Color = Vec4;
+Color LoadColor(const Vec4& c) { return c; }
+Color ZeroColor() { return Vec4{}; }
+Color AddColors(Color a, Color b) { return a + b; }
+Color ModulateColors(Color a, Color b) { return Modulate(a, b); }
+Color AddScaled(Color sum, const Vec4& c, float s) { return sum + c * s; }
+Vec4 StoreRgb(Color c, float w) { return {c.x, c.y, c.z, w}; }
 #endif
 
 // The color a *MATERIALSOURCE state selects (spec partC R-C.25, C.30.3,
@@ -101,9 +131,9 @@ LitColors LightVertex(const LightingSetup& setup, const LightingInput& input) {
     // Per-light sums, clamped only once at the end so that negative ("dark")
     // lights subtract (spec R-C.19.5, R-C.31.6). Light alpha is not used
     // (R-C.24.5), so the sums are RGB; their alpha stays 0.
-    Vec4 ambientSum{};
-    Vec4 diffuseSum{};
-    Vec4 specularSum{};
+    Color ambientSum = ZeroColor();
+    Color diffuseSum = ZeroColor();
+    Color specularSum = ZeroColor();
     Vec3 toEye{};  // worked out for the first light with a highlight, the same for all
     bool toEyeKnown = false;
     for (const CameraSpaceLight& light : setup.lights) {
@@ -134,7 +164,7 @@ LitColors LightVertex(const LightingSetup& setup, const LightingInput& input) {
             }
         }
         const float scale = attenuation * spot;
-        ambientSum = ambientSum + light.ambient * scale;
+        ambientSum = AddScaled(ambientSum, light.ambient, scale);
 
         // Without a normal the dot-product terms are zero and only ambient
         // and emissive remain (DirectX 8 SDK, "Basic Lighting Formula").
@@ -144,7 +174,7 @@ LitColors LightVertex(const LightingSetup& setup, const LightingInput& input) {
         // Skipping the light keeps 0 * inf out of the sums.
         const float nDotL = Dot(input.normal, toLight);
         if (!(nDotL > 0.0f)) continue;
-        diffuseSum = diffuseSum + light.diffuse * (nDotL * scale);
+        diffuseSum = AddScaled(diffuseSum, light.diffuse, nDotL * scale);
 
         // Specular only with SPECULARENABLE and, like Windows, only from a
         // light in front of the surface (N.L > 0, spec R-C.32 [INTERPRET]).
@@ -166,21 +196,20 @@ LitColors LightVertex(const LightingSetup& setup, const LightingInput& input) {
         // lit side (spec C.37: matte needs Power 0 *and* black Specular); a
         // negative power exceeds 1 and saturates at the final clamp.
         const float nDotH = std::max(Dot(input.normal, halfway), 0.0f);
-        specularSum = specularSum + light.specular * (std::pow(nDotH, material.Power) * scale);
+        specularSum = AddScaled(specularSum, light.specular, std::pow(nDotH, material.Power) * scale);
     }
 
     // D3DRS_AMBIENT's alpha is ignored (spec Z.11).
     const Vec4 globalAmbient{setup.globalAmbient.x, setup.globalAmbient.y, setup.globalAmbient.z, 0.0f};
-    const Vec4 ambient = Modulate(ca, globalAmbient + ambientSum);
-    const Vec4 diffuse = Modulate(cd, diffuseSum);
+    const Color ambient = ModulateColors(LoadColor(ca), AddColors(LoadColor(globalAmbient), ambientSum));
+    const Color diffuse = ModulateColors(LoadColor(cd), diffuseSum);
 
     LitColors out;
     // Ambient + diffuse + emissive go to the output diffuse (R-C.29.9); its
     // alpha is the diffuse source's alpha, clamped (R-C.25.2; DirectX 6 SDK
     // "Diffuse Reflection Model": the vertex diffuse alpha if present, else
     // the material diffuse alpha clamped to [0, 255]).
-    out.diffuse = Saturate(Vec4{ambient.x + diffuse.x + ce.x, ambient.y + diffuse.y + ce.y,
-                                ambient.z + diffuse.z + ce.z, cd.w});
+    out.diffuse = Saturate(StoreRgb(AddColors(AddColors(ambient, diffuse), LoadColor(ce)), cd.w));
 
     // The specular alpha is not a lighting result: "the alpha component is
     // not used in the lighting equations" (DirectX 8 SDK, "Basic Lighting
@@ -194,8 +223,7 @@ LitColors LightVertex(const LightingSetup& setup, const LightingInput& input) {
     // replaces this alpha when a fog mode is active.
     const float specularAlpha = input.hasSpecular ? input.specular.w : 0.0f;
     if (setup.specularEnable) {
-        const Vec4 specular = Modulate(cs, specularSum);
-        out.specular = Saturate(Vec4{specular.x, specular.y, specular.z, specularAlpha});
+        out.specular = Saturate(StoreRgb(ModulateColors(LoadColor(cs), specularSum), specularAlpha));
     } else {
         // SPECULARENABLE FALSE computes no highlight. Windows then passes
         // the vertex's specular color through (tested on Windows by the
