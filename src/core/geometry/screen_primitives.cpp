@@ -10,6 +10,10 @@
 #include <cmath>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
 namespace soft9 {
 
 namespace {
@@ -131,19 +135,42 @@ int ProvokingCorner(const AssembledPrimitive& primitive, unsigned cornerCount) {
 // space, and which of them are on.
 class ClipPlaneSet {
 public:
-    ClipPlaneSet(const GeometrySettings& settings, const ViewportMapping& mapping) { Make(settings, mapping); }
+    ClipPlaneSet(const GeometrySettings& settings, const ViewportMapping& mapping) {
+        Make(settings, mapping);
+#if defined(__SSE2__)
+        MakeGroups();
+#endif
+    }
 
     const ClipPlane* Planes() const { return planes_; }
 
     // Bit p set when the position is outside plane p (NaN counts as
     // outside).
     uint32_t OutsideMask(const Vec4& position) const {
+#if defined(__SSE2__)
+        // Four planes per group, one per lane, each lane's distance with
+        // PlaneDistance's operations in its order: (((x cx + y cy) + z cz)
+        // + w cw) + constant. CMPGEPS is false for NaN, as the scalar test.
+        const __m128 x = _mm_set1_ps(position.x), y = _mm_set1_ps(position.y), z = _mm_set1_ps(position.z),
+                     w = _mm_set1_ps(position.w);
+        uint32_t inside = 0;
+        for (unsigned group = 0; group < activeGroups_; ++group) {
+            const PlaneGroup& g = groups_[group];
+            __m128 distance = _mm_add_ps(_mm_mul_ps(x, _mm_load_ps(g.x)), _mm_mul_ps(y, _mm_load_ps(g.y)));
+            distance = _mm_add_ps(distance, _mm_mul_ps(z, _mm_load_ps(g.z)));
+            distance = _mm_add_ps(distance, _mm_mul_ps(w, _mm_load_ps(g.w)));
+            distance = _mm_add_ps(distance, _mm_load_ps(g.constant));
+            inside |= static_cast<uint32_t>(_mm_movemask_ps(_mm_cmpge_ps(distance, _mm_setzero_ps()))) << (4 * group);
+        }
+        return ~inside & activePlanes_;
+#else
         uint32_t mask = 0;
         for (uint32_t active = activePlanes_; active != 0; active &= active - 1) {
             const unsigned plane = static_cast<unsigned>(__builtin_ctz(active));
             if (!(PlaneDistance(planes_[plane], position) >= 0.0f)) mask |= 1u << plane;
         }
         return mask;
+#endif
     }
 
 private:
@@ -176,6 +203,27 @@ private:
             if (settings.userClipPlaneMask & (1u << plane)) activePlanes_ |= 1u << (kPlaneUser0 + plane);
         }
     }
+
+#if defined(__SSE2__)
+    // planes_ by component, four planes a group (OutsideMask).
+    void MakeGroups() {
+        for (unsigned plane = 0; plane < kMaxClipPlanes; ++plane) {
+            PlaneGroup& g = groups_[plane / 4];
+            const unsigned lane = plane % 4;
+            g.x[lane] = planes_[plane].coefficients.x;
+            g.y[lane] = planes_[plane].coefficients.y;
+            g.z[lane] = planes_[plane].coefficients.z;
+            g.w[lane] = planes_[plane].coefficients.w;
+            g.constant[lane] = planes_[plane].constant;
+        }
+        activeGroups_ = activePlanes_ == 0 ? 0 : (32u - static_cast<unsigned>(__builtin_clz(activePlanes_)) + 3) / 4;
+    }
+    struct alignas(16) PlaneGroup {
+        float x[4], y[4], z[4], w[4], constant[4];
+    };
+    PlaneGroup groups_[kMaxClipPlanes / 4]{};
+    unsigned activeGroups_ = 0;
+#endif
 
     ClipPlane planes_[kMaxClipPlanes]{};
     uint32_t activePlanes_ = 0;
