@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace soft9 {
 namespace {
@@ -96,6 +97,45 @@ TEST(TriangleSetupBounds, NegativeAndFractionalPositionsBothWindings) {
         }
     }
     EXPECT_GT(checked, 1000u);
+}
+
+
+// Every one of the six coordinates is range-checked: |c| <= 2^21 pixels
+// (kMaxRasterCoordinate) is accepted, beyond it, infinite or NaN rejects
+// the triangle.
+TEST(TriangleSetupBounds, EachCoordinateIsRangeChecked) {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    const float limit = 2097152.0f, beyond = std::nextafter(limit, inf);
+    for (unsigned coordinate = 0; coordinate < 6; ++coordinate) {
+        for (float bad : {beyond, -beyond, inf, -inf, nan}) {
+            ScreenVertex v[3] = {At(1.0f, 1.0f), At(9.0f, 1.0f), At(1.0f, 9.0f)};
+            float* c = coordinate % 2 == 0 ? &v[coordinate / 2].x : &v[coordinate / 2].y;
+            *c = bad;
+            TriangleEdges edges;
+            EXPECT_FALSE(SetupTriangleEdgesForSamples(v[0], v[1], v[2], &edges)) << coordinate << " " << bad;
+            // At the limit itself the triangle is kept (it has area).
+            *c = bad < 0.0f ? -limit : limit;
+            EXPECT_TRUE(SetupTriangleEdgesForSamples(v[0], v[1], v[2], &edges)) << coordinate << " " << *c;
+        }
+    }
+}
+
+// Snapping to 1/256 pixel rounds to nearest, ties to even, for every
+// coordinate: the snapped positions are nearbyint(c * 256) in the default
+// rounding mode.
+TEST(TriangleSetupBounds, SnappingRoundsToNearestEven) {
+    const float offsets[] = {0.5f / 256, 1.5f / 256, 2.5f / 256, -0.5f / 256, -1.5f / 256, 0.3f / 256, -0.7f / 256};
+    for (float a : offsets) {
+        for (float b : offsets) {
+            const ScreenVertex v[3] = {At(3.0f + a, 2.0f + b), At(20.0f + b, 4.0f - a), At(5.0f - a, 30.0f + b)};
+            TriangleEdges edges;
+            ASSERT_TRUE(SetupTriangleEdgesForSamples(v[0], v[1], v[2], &edges));
+            for (unsigned i = 0; i < 3; ++i) {
+                EXPECT_EQ(edges.x[i], static_cast<int64_t>(std::nearbyint(double(v[i].x) * 256.0))) << i;
+                EXPECT_EQ(edges.y[i], static_cast<int64_t>(std::nearbyint(double(v[i].y) * 256.0))) << i;
+            }
+        }
+    }
 }
 
 }  // namespace

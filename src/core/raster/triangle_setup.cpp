@@ -2,11 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace soft9 {
 namespace {
 
+#if !defined(__SSE2__)
 bool InRasterRange(float coordinate) { return std::fabs(coordinate) <= kMaxRasterCoordinate; }  // false for NaN
+#endif
 
 // floor(n / 256) and ceil(n / 256) for any sign of n: an arithmetic shift
 // right by kSubPixelBits is the floor (GCC, Clang and MSVC shift signed
@@ -65,12 +72,35 @@ namespace {
 // empty: no pixel centre inside).
 bool SetupEdgesAndBounds(const ScreenVertex& v0, const ScreenVertex& v1, const ScreenVertex& v2,
                          TriangleEdges* out) {
+#if defined(__SSE2__)
+    // InRasterRange and SnapToSubPixel on two coordinates per register:
+    // |c| <= 2^21 by clearing the sign (false for NaN, as fabs's compare),
+    // and per lane SnapToSubPixel's double operations (the conversion from
+    // float, * 256, + and - 1.5 * 2^52, the truncation to int64).
+    static_assert(offsetof(ScreenVertex, y) == offsetof(ScreenVertex, x) + sizeof(float), "x, y adjacent");
+    const auto loadXy = [](const ScreenVertex& v) {
+        return _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&v.x));
+    };
+    const __m128 xy01 = _mm_movelh_ps(loadXy(v0), loadXy(v1)), xy2 = loadXy(v2);
+    const __m128 signBit = _mm_set1_ps(-0.0f), limit = _mm_set1_ps(kMaxRasterCoordinate);
+    const int inRange01 = _mm_movemask_ps(_mm_cmple_ps(_mm_andnot_ps(signBit, xy01), limit));
+    const int inRange2 = _mm_movemask_ps(_mm_cmple_ps(_mm_andnot_ps(signBit, xy2), limit));
+    if (inRange01 != 0xf || (inRange2 & 3) != 3) return false;
+    const __m128d scale = _mm_set1_pd(static_cast<double>(kSubPixelScale)), bias = _mm_set1_pd(6755399441055744.0);
+    const __m128d xyPairs[3] = {_mm_cvtps_pd(xy01), _mm_cvtps_pd(_mm_movehl_ps(xy01, xy01)), _mm_cvtps_pd(xy2)};
+    for (unsigned i = 0; i < 3; ++i) {
+        const __m128d rounded = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(xyPairs[i], scale), bias), bias);
+        out->x[i] = _mm_cvttsd_si64(rounded);
+        out->y[i] = _mm_cvttsd_si64(_mm_unpackhi_pd(rounded, rounded));
+    }
+#else
     const ScreenVertex* vertices[3] = {&v0, &v1, &v2};
     for (unsigned i = 0; i < 3; ++i) {
         if (!InRasterRange(vertices[i]->x) || !InRasterRange(vertices[i]->y)) return false;
         out->x[i] = SnapToSubPixel(vertices[i]->x);
         out->y[i] = SnapToSubPixel(vertices[i]->y);
     }
+#endif
     const int64_t* x = out->x;
     const int64_t* y = out->y;
     // Twice the signed area; positive when clockwise on screen (y down), the
