@@ -4,6 +4,7 @@
 #include "core/geometry/shader_vertex_stage.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <memory>
 
@@ -22,20 +23,36 @@ void LinkPixelShaderInputs(const ShaderProgram& program, PixelShaderSetup* setup
     setup->saturateColor = !io.version.AtLeast(2, 0);
 }
 
+namespace {
+
+// What a thread keeps between batches: the batch is a few KiB, so one per
+// thread rather than on the stack of every call; one thread_local so that
+// one TLS look-up a call finds both.
+struct PixelShaderScratch {
+    ShaderBatch batch;
+    std::vector<LaneVec4> inputs;
+};
+
+// Quad channel `c` of a QuadColor (r, g, b, a: 4 floats each, in order).
+static_assert(sizeof(QuadColor) == 16 * sizeof(float) && offsetof(QuadColor, a) == 12 * sizeof(float),
+              "QuadColor is r[4] g[4] b[4] a[4]");
+
+}  // namespace
+
 void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* quads, const int32_t* quadX,
                          const int32_t* quadY, unsigned count, bool counterClockwise, unsigned targetCount,
                          QuadFragments* fragments) {
     const bool frontFacing = counterClockwise == (setup.cullMode == D3DCULL_CW);
     const ShaderInterface& io = InterfaceOf(*setup.program);
     const size_t inputCount = setup.inputVaryings.size();
-    // A batch is a few KiB: one per thread, kept between calls, rather than
-    // on the stack of every call.
-    thread_local std::unique_ptr<ShaderBatch> batch;
-    thread_local std::vector<LaneVec4> inputs;
-    if (!batch) batch = std::make_unique<ShaderBatch>();
+    thread_local std::unique_ptr<PixelShaderScratch> scratch;
+    if (!scratch) scratch = std::make_unique<PixelShaderScratch>();
+    std::vector<LaneVec4>& inputs = scratch->inputs;
     if (inputs.size() < std::max<size_t>(inputCount, 1)) inputs.resize(std::max<size_t>(inputCount, 1));
 
     count = std::min(count, 4u);
+    // Lanes of absent quads repeat the last quad (run, never read).
+    const unsigned source[4] = {0, std::min(1u, count - 1), std::min(2u, count - 1), count - 1};
     for (size_t i = 0; i < inputCount; ++i) {
         const int8_t slot = setup.inputVaryings[i];
         LaneVec4& r = inputs[i];
@@ -44,23 +61,24 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
             continue;
         }
         for (unsigned q = 0; q < 4; ++q) {
-            // Lanes of absent quads repeat the last quad (run, never read).
-            const QuadInterpolants& quad = quads[std::min(q, count - 1)];
-            for (unsigned c = 0; c < 4; ++c) std::memcpy(&r.c[c][q * 4], quad.varying[slot * 4 + c], 4 * sizeof(float));
+            const float(*in)[4] = &quads[source[q]].varying[slot * 4];
+            std::memcpy(&r.c[0][q * 4], in[0], 4 * sizeof(float));
+            std::memcpy(&r.c[1][q * 4], in[1], 4 * sizeof(float));
+            std::memcpy(&r.c[2][q * 4], in[2], 4 * sizeof(float));
+            std::memcpy(&r.c[3][q * 4], in[3], 4 * sizeof(float));
         }
     }
-    ShaderBatch& b = *batch;
+    ShaderBatch& b = scratch->batch;
     b.inputs = inputs.data();
     b.outputs = nullptr;
+    for (unsigned q = 0; q < 4; ++q) std::memcpy(&b.depth[q * 4], quads[source[q]].z, 4 * sizeof(float));
     // vPos and vFace only for programs that read them (the lane registers
     // that hold them are read by nothing otherwise).
-    for (unsigned q = 0; q < 4; ++q) {
-        const unsigned source = std::min(q, count - 1);
-        std::memcpy(&b.depth[q * 4], quads[source].z, 4 * sizeof(float));
-        if (io.readsPosition) {
+    if (io.readsPosition) {
+        for (unsigned q = 0; q < 4; ++q) {
             for (unsigned p = 0; p < 4; ++p) {
-                b.position[0][q * 4 + p] = float(quadX[source] + int32_t(p & 1));
-                b.position[1][q * 4 + p] = float(quadY[source] + int32_t(p >> 1));
+                b.position[0][q * 4 + p] = float(quadX[source[q]] + int32_t(p & 1));
+                b.position[1][q * 4 + p] = float(quadY[source[q]] + int32_t(p >> 1));
             }
         }
     }
@@ -72,19 +90,25 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
     b.killed = 0;
     RunShader(*setup.program, setup.constants, setup.samplers, &b);
 
+    const unsigned targets = std::max(1u, targetCount);
     for (unsigned q = 0; q < count; ++q) {
         QuadFragments& f = fragments[q];
         f.coverage &= ~QuadMask((b.killed >> (4 * q)) & 0xFu);
-        for (unsigned t = 0; t < std::max(1u, targetCount); ++t) {
+        for (unsigned t = 0; t < targets; ++t) {
             const LaneVec4& color = b.color[((io.colorOutputs >> t) & 1u) ? t : 0];
-            float* const out[4] = {f.color[t].r, f.color[t].g, f.color[t].b, f.color[t].a};
-            for (unsigned c = 0; c < 4; ++c) {
-                const float* in = &color.c[c][q * 4];
-                if (setup.saturateColor) {
-                    for (unsigned p = 0; p < 4; ++p) out[c][p] = std::clamp(in[p], 0.0f, 1.0f);
-                } else {
-                    std::memcpy(out[c], in, 4 * sizeof(float));
+            // Channel c of quad q is 4 contiguous floats in both.
+            char* const out = reinterpret_cast<char*>(&f.color[t]);
+            if (setup.saturateColor) {
+                for (unsigned c = 0; c < 4; ++c) {
+                    float v[4];
+                    for (unsigned p = 0; p < 4; ++p) v[p] = std::clamp(color.c[c][q * 4 + p], 0.0f, 1.0f);
+                    std::memcpy(out + c * sizeof v, v, sizeof v);
                 }
+            } else {
+                std::memcpy(out + 0 * 4 * sizeof(float), &color.c[0][q * 4], 4 * sizeof(float));
+                std::memcpy(out + 1 * 4 * sizeof(float), &color.c[1][q * 4], 4 * sizeof(float));
+                std::memcpy(out + 2 * 4 * sizeof(float), &color.c[2][q * 4], 4 * sizeof(float));
+                std::memcpy(out + 3 * 4 * sizeof(float), &color.c[3][q * 4], 4 * sizeof(float));
             }
         }
         if (io.writesDepth) {
