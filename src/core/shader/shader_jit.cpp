@@ -114,25 +114,30 @@ bool RunShaderJit(const ShaderJitRoutine& routine, const ShaderProgramData& p, c
         table = heap.data();
     }
     static const int zero[4] = {0, 0, 0, 0};
-    for (size_t r = 0; r < rows; ++r) {
-        const ShaderJitConstant& c = routine.constants[r];
-        float* out = table + 4 * r;
-        const unsigned n = c.index;
-        switch (c.kind) {
-        case ShaderJitConstant::Float:
-            if (k.f && n < k.fCount) std::memcpy(out, k.f[n], 4 * sizeof(float));
-            else std::memset(out, 0, 4 * sizeof(float));
-            break;
-        case ShaderJitConstant::Int: {
-            const int* v = n >= 16 ? zero : (p.intDefined[n] ? p.intValue[n] : (k.i ? k.i[n] : zero));
-            for (unsigned i = 0; i < 4; ++i) out[i] = float(v[i]);
-            break;
-        }
-        case ShaderJitConstant::Bool: {
-            const bool b = n < 16 && (p.boolDefined[n] ? p.boolValue[n] : (k.b ? k.b[n] != 0 : false));
-            for (unsigned i = 0; i < 4; ++i) out[i] = b ? 1.0f : 0.0f;
-            break;
-        }
+    if (routine.floatRowsOnly && k.f && routine.floatIndexEnd <= k.fCount) {
+        // The loop below with every row in the file's range.
+        for (size_t r = 0; r < rows; ++r) std::memcpy(table + 4 * r, k.f[routine.constants[r].index], 4 * sizeof(float));
+    } else {
+        for (size_t r = 0; r < rows; ++r) {
+            const ShaderJitConstant& c = routine.constants[r];
+            float* out = table + 4 * r;
+            const unsigned n = c.index;
+            switch (c.kind) {
+            case ShaderJitConstant::Float:
+                if (k.f && n < k.fCount) std::memcpy(out, k.f[n], 4 * sizeof(float));
+                else std::memset(out, 0, 4 * sizeof(float));
+                break;
+            case ShaderJitConstant::Int: {
+                const int* v = n >= 16 ? zero : (p.intDefined[n] ? p.intValue[n] : (k.i ? k.i[n] : zero));
+                for (unsigned i = 0; i < 4; ++i) out[i] = float(v[i]);
+                break;
+            }
+            case ShaderJitConstant::Bool: {
+                const bool b = n < 16 && (p.boolDefined[n] ? p.boolValue[n] : (k.b ? k.b[n] != 0 : false));
+                for (unsigned i = 0; i < 4; ++i) out[i] = b ? 1.0f : 0.0f;
+                break;
+            }
+            }
         }
     }
     ShaderJitArgs args;

@@ -55,6 +55,11 @@ public:
     virtual ~ShaderJitRoutine() = default;
     ShaderJitEntry entry = nullptr;
     std::vector<ShaderJitConstant> constants;
+    // Of `constants`: whether every row is a float constant, and one past
+    // the highest index: a file that holds that many fills the table with
+    // plain row copies (RunShaderJit's common case, once per batch).
+    bool floatRowsOnly = true;
+    unsigned floatIndexEnd = 0;
 };
 
 // Whether this build has the JIT (LLVM 15 found, SOFT9_SHADER_JIT on).

@@ -18,6 +18,7 @@
 #include <llvm/Support/Error.h>
 #include <llvm/Support/TargetSelect.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <mutex>
@@ -96,6 +97,10 @@ std::unique_ptr<ShaderJitRoutine> CompileShaderJit(const ShaderProgramData& prog
     std::unique_ptr<llvm::Module> module =
         shader_jit::TranslateToLlvm(program, *context, name, &routine->constants, &error);
     if (!module) return nullptr;
+    for (const ShaderJitConstant& c : routine->constants) {
+        if (c.kind != ShaderJitConstant::Float) routine->floatRowsOnly = false;
+        else routine->floatIndexEnd = std::max(routine->floatIndexEnd, unsigned(c.index) + 1);
+    }
     module->setDataLayout(jit->getDataLayout());
     module->setTargetTriple(jit->getTargetTriple().str());
     orc::ResourceTrackerSP tracker = jit->getMainJITDylib().createResourceTracker();

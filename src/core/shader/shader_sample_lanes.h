@@ -17,17 +17,16 @@ namespace soft9 {
 // (Bias / Explicit), else unread; out: [4][kShaderLanes].
 inline void SampleShaderLanes(const SamplerSetup* setup, uint32_t exec, const float* coords, LodInput mode,
                               const float* extra, float* out) {
+    // SampleQuad*Channels' own dispatch (valid, then the routine with the
+    // mode and its lanes) hoisted out of the quad loop: once per texld.
+    const bool sampled = setup && setup->valid;
+    const SampleQuadChannelsRoutine routine = sampled ? setup->channelsRoutine : nullptr;
+    const float* lodLanes = mode == LodInput::Implicit ? nullptr : extra;
     for (unsigned q = 0; q < kShaderLanes; q += 4) {
         float* texel = out + q;
-        if (setup && ((exec >> q) & 0xF)) {
-            const float* u = coords + q;
-            const float* v = coords + kShaderLanes + q;
-            const float* w = coords + 2 * kShaderLanes + q;
-            switch (mode) {
-            case LodInput::Implicit: SampleQuadChannels(*setup, u, v, w, texel, kShaderLanes); break;
-            case LodInput::Bias: SampleQuadBiasChannels(*setup, u, v, w, extra + q, texel, kShaderLanes); break;
-            case LodInput::Explicit: SampleQuadLodChannels(*setup, u, v, w, extra + q, texel, kShaderLanes); break;
-            }
+        if (sampled && ((exec >> q) & 0xF)) {
+            routine(*setup, coords + q, coords + kShaderLanes + q, coords + 2 * kShaderLanes + q, mode,
+                    lodLanes ? lodLanes + q : nullptr, texel, kShaderLanes);
         } else {
             FillChannelsNoTexture(texel, kShaderLanes);
         }
