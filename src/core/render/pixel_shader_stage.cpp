@@ -71,7 +71,11 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
     ShaderBatch& b = scratch->batch;
     b.inputs = inputs.data();
     b.outputs = nullptr;
-    for (unsigned q = 0; q < 4; ++q) std::memcpy(&b.depth[q * 4], quads[source[q]].z, 4 * sizeof(float));
+    // The interpolated z is oDepth's starting value, which leaves the shader
+    // only where it writes depth (the interpreter's and the JIT's outputs).
+    if (io.writesDepth) {
+        for (unsigned q = 0; q < 4; ++q) std::memcpy(&b.depth[q * 4], quads[source[q]].z, 4 * sizeof(float));
+    }
     // vPos and vFace only for programs that read them (the lane registers
     // that hold them are read by nothing otherwise).
     if (io.readsPosition) {
