@@ -116,7 +116,8 @@ bool RunShaderJit(const ShaderJitRoutine& routine, const ShaderProgramData& p, c
     static const int zero[4] = {0, 0, 0, 0};
     if (routine.floatRowsOnly && k.f && routine.floatIndexEnd <= k.fCount) {
         // The loop below with every row in the file's range.
-        for (size_t r = 0; r < rows; ++r) std::memcpy(table + 4 * r, k.f[routine.constants[r].index], 4 * sizeof(float));
+        for (size_t r = 0; r < rows; ++r)
+            std::memcpy(table + 4 * r, k.f[routine.constants[r].index], 4 * sizeof(float));
     } else {
         for (size_t r = 0; r < rows; ++r) {
             const ShaderJitConstant& c = routine.constants[r];
