@@ -122,7 +122,7 @@ PreparedTextureStageCascade::PreparedTextureStageCascade(const TextureStageSetup
     unsigned next = 0;
     const CascadeRegisters registers{inputs_, nullptr, &temp_};
     const auto resolve = [&](int8_t selects, bool modulates, const StageArgument (&arguments)[3], unsigned s) {
-        Operation operation;
+        Operation operation{Kind::General, nullptr, nullptr};
         const CascadeRegisters at{registers.inputs, current, registers.temp};
         if (selects >= 0) {
             operation.kind = Kind::Select;
@@ -138,6 +138,7 @@ PreparedTextureStageCascade::PreparedTextureStageCascade(const TextureStageSetup
         const TextureStage& stage = setup.stages[s];
         if (stage.bump) continue;  // perturbs the next stage's sampling only
         Step& step = steps_[stepCount_++];
+        step = Step{};
         step.stage = s;
         step.current = current;
         step.result = &results_[next];

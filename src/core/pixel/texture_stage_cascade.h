@@ -55,18 +55,22 @@ public:
 private:
     enum class Kind : uint8_t { Select, Modulate, General };
     // One operation of a stage (color: channels 0..2, alpha: channel 3).
+    // Operation and Step have no member initializers on purpose: a cascade
+    // is prepared per batch of quads, which is one quad for small
+    // triangles, and zeroing all eight steps cost more than running the
+    // cascade; the constructor value-initializes the steps it uses.
     struct Operation {
-        Kind kind = Kind::General;
-        const StageColors* x1 = nullptr;  // Select: the source; Modulate: Arg1
-        const StageColors* x2 = nullptr;  // Modulate: Arg2
+        Kind kind;
+        const StageColors* x1;  // Select: the source; Modulate: Arg1
+        const StageColors* x2;  // Modulate: Arg2
     };
     struct Step {
-        unsigned stage = 0;
+        unsigned stage;
         Operation color, alpha;
-        bool dotProduct = false;  // DOTPRODUCT3: alpha takes the color result
-        bool toTemp = false;      // RESULTARG TEMP: the result is copied into temp_
-        StageColors* result = nullptr;
-        const StageColors* current = nullptr;  // CURRENT when the stage runs
+        bool dotProduct;  // DOTPRODUCT3: alpha takes the color result
+        bool toTemp;      // RESULTARG TEMP: the result is copied into temp_
+        StageColors* result;
+        const StageColors* current;  // CURRENT when the stage runs
     };
     const TextureStageSetup& setup_;
     const TextureStageQuadInputs inputs_;

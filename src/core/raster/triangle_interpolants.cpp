@@ -244,6 +244,13 @@ void InterpolateQuad(const TriangleInterpolants& planes, int32_t quadX, int32_t 
 void InterpolateQuads(const TriangleInterpolants& planes, const int32_t* quadX, const int32_t* quadY, unsigned count,
                       QuadInterpolants* out) {
 #if defined(__SSE2__)
+    // A batch of one or two quads (the small triangles of dense meshes):
+    // InterpolateQuad per quad is cheaper than the chunk set-up below, and
+    // gives the same values.
+    if (count <= 2) {
+        for (unsigned q = 0; q < count; ++q) InterpolateQuad(planes, quadX[q], quadY[q], &out[q]);
+        return;
+    }
     // Plane by plane over a chunk of quads: each plane's three values are
     // broadcast once per chunk instead of once per quad; every value is
     // InterpolateQuad's, (atOrigin + ddx * x) + ddy * y, (v * q) / q as

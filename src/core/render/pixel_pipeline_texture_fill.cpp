@@ -47,11 +47,19 @@ struct FillStage {
 // is outside the path.
 class FillCascade {
 public:
-    bool Resolve(const PixelPipelineSetup& setup, FillRegisters* registers) {
+    // The draw-wide conditions, tested before anything is built: most
+    // draws the path does not take fail here, and for one-quad batches
+    // (small triangles) building the cascade first cost more than shading.
+    static bool MayApply(const PixelPipelineSetup& setup) {
         const TextureStageSetup& stages = setup.stages;
         if (setup.shader.program || setup.specularEnable || stages.readsSpecular || stages.usesTemp) return false;
         if (stages.stageCount == 0 || stages.textureReadMask == 0) return false;
-        if (stages.textureReadMask >> stages.stageCount) return false;  // PREMODULATE's next-stage texel
+        return !(stages.textureReadMask >> stages.stageCount);  // PREMODULATE's next-stage texel
+    }
+
+    bool Resolve(const PixelPipelineSetup& setup, FillRegisters* registers) {
+        const TextureStageSetup& stages = setup.stages;
+        if (!MayApply(setup)) return false;
         readsDiffuse_ = false;
         count_ = 0;
         for (unsigned s = 0; s < stages.stageCount; ++s) {
@@ -265,7 +273,7 @@ bool TextureFillApplies(const PixelPipelineSetup& setup) {
 bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& setup,
                                  const TriangleInterpolants& planes, const MergePrimitive& primitive,
                                  const RasterQuad* quads, unsigned count, uint64_t* passed) {
-    if (path == FillMergePath::None) return false;
+    if (path == FillMergePath::None || !FillCascade::MayApply(setup)) return false;
     FillRegisters registers;
     FillCascade cascade;
     if (!cascade.Resolve(setup, &registers)) return false;
