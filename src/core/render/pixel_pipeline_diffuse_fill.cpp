@@ -51,21 +51,15 @@ uint64_t ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& p
     return passed;
 }
 
-using PlaneLanes = FillPlaneLanes;
-
 template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests>
 uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                               const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                               const RasterQuad* quads, unsigned count) {
     const bool counting = Tests && setup.occlusionSamples != nullptr;
     const bool readsZ = Tests && setup.merger.depthStencil.run != nullptr;
-    PlaneLanes z(planes.z), weight(planes.weight);
-    PlaneLanes r(*diffuse[0]), g(*diffuse[1]), b(*diffuse[2]), a(*diffuse[3]);
+    FillPlaneLanes z(planes.z), weight(planes.weight);
+    FillPlaneLanes r(*diffuse[0]), g(*diffuse[1]), b(*diffuse[2]), a(*diffuse[3]);
     const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
-    // Pixel i of a quad is (x + (i & 1), y + (i >> 1)): dx + 0 is dx bit for
-    // bit (a converted integer is never -0), so these are InterpolateQuad's
-    // {dx, dx + 1, dx, dx + 1} and {dy, dy, dy + 1, dy + 1}.
-    const __m128 stepX = _mm_setr_ps(0.0f, 1.0f, 0.0f, 1.0f), stepY = _mm_setr_ps(0.0f, 0.0f, 1.0f, 1.0f);
     uint64_t passed = 0;
     bool haveRow = false;
     int32_t rowY = 0;
@@ -76,7 +70,7 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
         if (!haveRow || quad.y != rowY) {
             haveRow = true;
             rowY = quad.y;
-            const __m128 y = _mm_add_ps(_mm_set1_ps(static_cast<float>(quad.y - planes.originY)), stepY);
+            const __m128 y = FillPixelY(quad.y, planes.originY);
             r.Row(y);
             g.Row(y);
             b.Row(y);
@@ -84,7 +78,7 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
             if (readsZ) z.Row(y);
             if constexpr (!UnitWeight) weight.Row(y);
         }
-        const __m128 x = _mm_add_ps(_mm_set1_ps(static_cast<float>(quad.x - planes.originX)), stepX);
+        const __m128 x = FillPixelX(quad.x, planes.originX);
         alignas(16) float depth[kQuadPixels];
         if (readsZ) _mm_store_ps(depth, z.At(x));
         __m128 vr = r.At(x), vg = g.At(x), vb = b.At(x), va = a.At(x);
