@@ -61,7 +61,7 @@ const PixelPipelineSetup& PristineSetup() {
 // must be reset too, or a value one draw set would leak into the next. The
 // size check below fails to compile when the struct changes, as a reminder.
 #if defined(__x86_64__) && defined(__linux__)
-static_assert(sizeof(PixelPipelineSetup) == 100696,
+static_assert(sizeof(PixelPipelineSetup) == 100704,
               "PixelPipelineSetup changed: update ResetForReuse (pixel_state.cpp) and this size");
 #endif
 
@@ -92,6 +92,7 @@ void ResetForReuse(PixelPipelineSetup* setup) {
     setup->multisample = pristine.multisample;
     setup->shader = pristine.shader;
     setup->occlusionSamples = pristine.occlusionSamples;
+    setup->fill = pristine.fill;
 }
 
 }  // namespace
@@ -245,6 +246,7 @@ PixelPipelineSetup* BuildPixelPipelineSetup(const PixelStateView& state, std::sh
     setup->pointSprites.spriteEnable = rs[D3DRS_POINTSPRITEENABLE] != FALSE;
     for (unsigned set = 0; set < kMaxTextureCoordinateSets; ++set)
         setup->wrap.wrapMasks[set] = uint8_t(rs[D3DRS_WRAP0 + set] & 0xf);
+    setup->fill = ChooseFillPath(*setup);  // last: it reads the members above
     return setup;
 }
 

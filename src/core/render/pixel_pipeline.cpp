@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 
 #if defined(__SSE2__)
 #include <xmmintrin.h>
@@ -139,8 +140,11 @@ void ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primi
     const bool plainSelection = stages.singleSelection && !setup.specularEnable;
     const StageColors* selectedColor = plainSelection ? SelectedStageSource(stages, inputs, false) : nullptr;
     const StageColors* selectedAlpha = plainSelection ? SelectedStageSource(stages, inputs, true) : nullptr;
-    // The cascade resolved once for the batch (its inputs stay put).
-    PreparedTextureStageCascade cascade(stages, inputs);
+    // The cascade resolved once for the batch (its inputs stay put); not
+    // built for a plain selection, which does not run it (one-quad batches
+    // of small triangles pay for the construction per quad).
+    std::optional<PreparedTextureStageCascade> cascade;
+    if (!plainSelection) cascade.emplace(stages, inputs);
     for (unsigned q = 0; q < count; ++q) {
         const QuadInterpolants& quad = quads[q];
         ColorsFromVarying(quad, kVaryingDiffuse, &diffuse);
@@ -164,7 +168,7 @@ void ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& primi
             ClampUnitFour(selectedColor->b, out.b);
             ClampUnitFour(selectedAlpha->a, out.a);
         } else {
-            const StageColors* result = &cascade.Run();
+            const StageColors* result = &cascade->Run();
             if (setup.specularEnable) {
                 color = *result;
                 AddSpecularColor(specular, color);
@@ -205,9 +209,25 @@ bool MergerReadsEyeW(const PixelPipelineSetup& setup) {
     return setup.merger.compareW || (fog.kind == PixelFogKind::Table && fog.useW);
 }
 
+FillPathChoice ChooseFillPath(const PixelPipelineSetup& setup) {
+    FillPathChoice choice;
+    const FillMergePath merge = setup.shader.program ? FillMergePath::None : FillMergePathOf(setup.merger);
+    if (merge == FillMergePath::None) return choice;
+    choice.interpolatedDiffuse = DiffuseFillPathOf(setup);
+    if (merge != FillMergePath::BlendArgbAlphaOne && DiffuseFillStages(setup)) {
+        choice.stages = FillStages::Diffuse;
+    } else if (TextureFillApplies(setup)) {
+        choice.stages = FillStages::Texture;
+    } else {
+        return choice;
+    }
+    choice.merge = merge;
+    return choice;
+}
+
 void ShadeQuads(const PixelPipelineSetup& setup, const MergePrimitive& primitive, const QuadInterpolants* quads,
                 const int32_t* quadX, const int32_t* quadY, const uint32_t* coverage, unsigned count) {
-    const DiffuseFillPath fused = DiffuseFillPathOf(setup);
+    const DiffuseFillPath fused = setup.fill.interpolatedDiffuse;
     if (fused != DiffuseFillPath::None) {
         const uint64_t passed = ShadeDiffuseFillQuads(fused, setup, primitive, quads, quadX, quadY, coverage, count);
         if (setup.occlusionSamples && passed) setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
@@ -227,15 +247,14 @@ void ShadeQuadsGeneral(const PixelPipelineSetup& setup, const MergePrimitive& pr
 
 void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                         const MergePrimitive& primitive, const RasterQuad* quads, unsigned count) {
-    // Both fused paths are fixed function and need the fused merge: cheap
-    // tests first for the draws that take neither (shaders, fog, alpha test,
-    // other targets or blends).
-    const FillMergePath merge = setup.shader.program ? FillMergePath::None : FillMergePathOf(setup.merger);
-    if (merge != FillMergePath::None) {
-        const bool diffuse = merge != FillMergePath::BlendArgbAlphaOne && DiffuseFillStages(setup);
+    // The fused path chosen for the draw (ChooseFillPath); it declines a
+    // triangle whose planes it cannot read (flat shading on the diffuse path).
+    const FillPathChoice& fill = setup.fill;
+    if (fill.stages != FillStages::None) {
         uint64_t passed = 0;
-        if (diffuse ? ShadeDiffuseFillRasterQuads(merge, setup, planes, primitive, quads, count, &passed)
-                    : ShadeTextureFillRasterQuads(merge, setup, planes, primitive, quads, count, &passed)) {
+        if (fill.stages == FillStages::Diffuse
+                ? ShadeDiffuseFillRasterQuads(fill.merge, setup, planes, primitive, quads, count, &passed)
+                : ShadeTextureFillRasterQuads(fill.merge, setup, planes, primitive, quads, count, &passed)) {
             if (setup.occlusionSamples && passed)
                 setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
             return;

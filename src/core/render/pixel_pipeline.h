@@ -12,6 +12,7 @@
 #include "core/raster/sample_pattern.h"
 #include "core/raster/triangle_interpolants.h"
 #include "core/raster/triangle_setup.h"
+#include "core/render/pixel_pipeline_fill_merge.h"
 #include "core/render/pixel_shader_stage.h"
 #include "core/render/stage_sampling.h"
 
@@ -42,6 +43,22 @@ struct SampleDepthSlopes {
     float dzdx = 0.0f, dzdy = 0.0f, drhwdx = 0.0f, drhwdy = 0.0f;
 };
 
+// Which fused fill path a draw's triangles take (ChooseFillPath), decided
+// once per draw instead of per batch of quads.
+enum class FillStages : uint8_t {
+    None,     // the general pipeline
+    Diffuse,  // pixel_pipeline_diffuse_fill: one selection of the diffuse color
+    Texture,  // pixel_pipeline_texture_fill: SELECTARG / MODULATE stages that sample
+};
+
+struct FillPathChoice {
+    FillStages stages = FillStages::None;
+    FillMergePath merge = FillMergePath::None;  // FillMergePathOf(merger); None with stages None
+    // The diffuse path for interpolated quads (ShadeQuads: lines, points):
+    // DiffuseFillPathOf, which has no specular add and no fog.
+    FillMergePath interpolatedDiffuse = FillMergePath::None;
+};
+
 struct PixelPipelineSetup {
     InterpolantLayout layout;
     TextureStageSetup stages;
@@ -65,7 +82,14 @@ struct PixelPipelineSetup {
     // Occlusion queries: where the samples passing the tests are added
     // (null: nobody counts).
     std::atomic<uint64_t>* occlusionSamples = nullptr;
+    // Set last, from the members above (ChooseFillPath); the default takes
+    // the general pipeline.
+    FillPathChoice fill;
 };
+
+// The fused fill path of a setup whose other members are final (the
+// occlusion counter may still change: the paths test it per batch).
+FillPathChoice ChooseFillPath(const PixelPipelineSetup& setup);
 
 // The quads of one primitive: attributes at their pixels, then the whole
 // pipeline. `interpolants` may be shared by many calls (one triangle).

@@ -8,8 +8,7 @@ namespace soft9 {
 
 bool DiffuseFillStages(const PixelPipelineSetup& setup) {
     const TextureStageSetup& stages = setup.stages;
-    if (setup.shader.program || !stages.singleSelection || setup.specularEnable || stages.textureReadMask != 0)
-        return false;
+    if (setup.shader.program || !stages.singleSelection || stages.textureReadMask != 0) return false;
     // Both selections read the interpolated diffuse color.
     StageColors probe;
     TextureStageQuadInputs inputs;
@@ -19,7 +18,9 @@ bool DiffuseFillStages(const PixelPipelineSetup& setup) {
 }
 
 DiffuseFillPath DiffuseFillPathOf(const PixelPipelineSetup& setup) {
-    if (!DiffuseFillStages(setup)) return DiffuseFillPath::None;
+    // The interpolated-quad form has no specular add and no fog.
+    if (!DiffuseFillStages(setup) || setup.specularEnable || setup.merger.fog.kind != PixelFogKind::None)
+        return DiffuseFillPath::None;
     const FillMergePath path = FillMergePathOf(setup.merger);
     return path == FillMergePath::BlendArgbAlphaOne ? DiffuseFillPath::None : path;  // not on this path
 }
@@ -51,12 +52,25 @@ uint64_t ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& p
     return passed;
 }
 
-template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests>
+// The planes a batch reads besides diffuse and z: the specular color (with
+// SPECULARENABLE) and the fog's.
+struct DiffuseFillExtras {
+    bool specular = false;
+    FillPlaneLanes specularLanes[3];  // r, g, b
+    FillFogPlanes fog;
+};
+
+// Extras: the specular add or fog runs (false: neither, and the loop has
+// no branch for them).
+template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests, bool Extras>
 uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                               const MergePrimitive& primitive, const AttributePlane* const* diffuse,
-                              const RasterQuad* quads, unsigned count) {
+                              DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
     const bool counting = Tests && setup.occlusionSamples != nullptr;
-    const bool readsZ = Tests && setup.merger.depthStencil.run != nullptr;
+    const FillFog fog(setup.merger.fog);
+    const bool fogOn = Extras && fog.on();
+    const bool specular = Extras && extras.specular;
+    const bool readsZ = (Tests && setup.merger.depthStencil.run != nullptr) || (fogOn && fog.fromZ());
     FillPlaneLanes z(planes.z), weight(planes.weight);
     FillPlaneLanes r(*diffuse[0]), g(*diffuse[1]), b(*diffuse[2]), a(*diffuse[3]);
     const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
@@ -77,24 +91,52 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
             a.Row(y);
             if (readsZ) z.Row(y);
             if constexpr (!UnitWeight) weight.Row(y);
+            if constexpr (Extras) {
+                if (specular) {
+                    for (FillPlaneLanes& lanes : extras.specularLanes) lanes.Row(y);
+                }
+                if (fogOn) extras.fog.Row(fog, y);
+            }
         }
         const __m128 x = FillPixelX(quad.x, planes.originX);
         alignas(16) float depth[kQuadPixels];
-        if (readsZ) _mm_store_ps(depth, z.At(x));
+        const __m128 zx = readsZ ? z.At(x) : _mm_setzero_ps();
+        if (readsZ) _mm_store_ps(depth, zx);
         __m128 vr = r.At(x), vg = g.At(x), vb = b.At(x), va = a.At(x);
+        __m128 inverseQ = one;
         if constexpr (!UnitWeight) {
             // InterpolatePerspective: q clamped to minimumWeight (q > min ?
             // q : min is MAXPS(q, min)), then v * (1 / q).
-            const __m128 inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x), minimumWeight));
+            inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x), minimumWeight));
             vr = _mm_mul_ps(vr, inverseQ);
             vg = _mm_mul_ps(vg, inverseQ);
             vb = _mm_mul_ps(vb, inverseQ);
             va = _mm_mul_ps(va, inverseQ);
         }
-        const QuadMask written =
-            MergeFillQuad<HasAlpha, Blend, Tests>(setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live,
-                                              depth, SaturateLanes(vr), SaturateLanes(vg), SaturateLanes(vb),
-                                              SaturateLanes(va));
+        // ColorsFromVarying's saturation (the selection's clamp leaves it).
+        vr = SaturateLanes(vr);
+        vg = SaturateLanes(vg);
+        vb = SaturateLanes(vb);
+        va = SaturateLanes(va);
+        if constexpr (Extras) {
+            if (specular) {
+                const auto interpolate = [&](const FillPlaneLanes& lanes) {
+                    const __m128 value = lanes.At(x);
+                    if constexpr (UnitWeight) return value;
+                    return _mm_mul_ps(value, inverseQ);
+                };
+                AddFillSpecular(SaturateLanes(interpolate(extras.specularLanes[0])),
+                                SaturateLanes(interpolate(extras.specularLanes[1])),
+                                SaturateLanes(interpolate(extras.specularLanes[2])), vr, vg, vb);
+            }
+            if (fogOn) fog.Blend(extras.fog.Factor<UnitWeight>(fog, x, zx, inverseQ), vr, vg, vb);
+            // The merger's saturation.
+            vr = SaturateLanes(vr);
+            vg = SaturateLanes(vg);
+            vb = SaturateLanes(vb);
+        }
+        const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests>(
+            setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live, depth, vr, vg, vb, va);
         if (counting) passed += CountPixels(written);
     }
     return passed;
@@ -109,17 +151,31 @@ uint64_t ShadeQuadsTested(const PixelPipelineSetup& setup, const MergePrimitive&
                : ShadeQuadsWith<HasAlpha, Blend, false>(setup, primitive, quads, quadX, quadY, coverage, count);
 }
 
+template <bool HasAlpha, bool Blend, bool Extras>
+uint64_t ShadeRasterQuadsTested(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                                const MergePrimitive& primitive, const AttributePlane* const* diffuse,
+                                DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
+    const bool tests = NeedsTests(setup);
+    if (planes.unitWeight) {
+        return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, true, true, Extras>(setup, planes, primitive, diffuse,
+                                                                                 extras, quads, count)
+                     : ShadeRasterQuadsWith<HasAlpha, Blend, true, false, Extras>(setup, planes, primitive, diffuse,
+                                                                                  extras, quads, count);
+    }
+    return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, false, true, Extras>(setup, planes, primitive, diffuse,
+                                                                              extras, quads, count)
+                 : ShadeRasterQuadsWith<HasAlpha, Blend, false, false, Extras>(setup, planes, primitive, diffuse,
+                                                                               extras, quads, count);
+}
+
 template <bool HasAlpha, bool Blend>
 uint64_t ShadeRasterQuadsWeighted(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                                   const MergePrimitive& primitive, const AttributePlane* const* diffuse,
-                                  const RasterQuad* quads, unsigned count) {
-    const bool tests = NeedsTests(setup);
-    if (planes.unitWeight) {
-        return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, true, true>(setup, planes, primitive, diffuse, quads, count)
-                     : ShadeRasterQuadsWith<HasAlpha, Blend, true, false>(setup, planes, primitive, diffuse, quads, count);
-    }
-    return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, false, true>(setup, planes, primitive, diffuse, quads, count)
-                 : ShadeRasterQuadsWith<HasAlpha, Blend, false, false>(setup, planes, primitive, diffuse, quads, count);
+                                  DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
+    return extras.specular || setup.merger.fog.kind != PixelFogKind::None
+               ? ShadeRasterQuadsTested<HasAlpha, Blend, true>(setup, planes, primitive, diffuse, extras, quads, count)
+               : ShadeRasterQuadsTested<HasAlpha, Blend, false>(setup, planes, primitive, diffuse, extras, quads,
+                                                                count);
 }
 
 }  // namespace
@@ -145,28 +201,43 @@ uint64_t ShadeDiffuseFillQuads(DiffuseFillPath path, const PixelPipelineSetup& s
 bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup& setup,
                                  const TriangleInterpolants& planes, const MergePrimitive& primitive,
                                  const RasterQuad* quads, unsigned count, uint64_t* passed) {
-    // Rasterization reads z only when a test runs, InterpolateQuad's other
-    // rows (rhw, the constant components) are not read on this path.
+    // z is read when a test runs or fog is from z; InterpolateQuad's other
+    // rows (rhw unless fog is from w, the constant components) are not read
+    // on this path.
     const AttributePlane* diffuse[4] = {nullptr, nullptr, nullptr, nullptr};
+    const AttributePlane* specular[4] = {nullptr, nullptr, nullptr, nullptr};
     for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
         const unsigned component = planes.perspectiveComponent[j];
         if (component / 4 == kVaryingDiffuse) diffuse[component % 4] = &planes.perspective[j];
+        if (component / 4 == kVaryingSpecular) specular[component % 4] = &planes.perspective[j];
     }
     for (const AttributePlane* plane : diffuse) {
         if (!plane) return false;
     }
+    DiffuseFillExtras extras;
+    if (setup.specularEnable) {
+        // Flat specular (constants) takes the general path.
+        for (unsigned c = 0; c < 3; ++c) {
+            if (!specular[c]) return false;
+            extras.specularLanes[c] = FillPlaneLanes(*specular[c]);
+        }
+        extras.specular = true;
+    }
+    if (setup.merger.fog.kind != PixelFogKind::None &&
+        !extras.fog.Init(FillFog(setup.merger.fog), setup.merger.fog, setup.layout, planes))
+        return false;
     switch (path) {
         case DiffuseFillPath::BlendArgb:
-            *passed = ShadeRasterQuadsWeighted<true, true>(setup, planes, primitive, diffuse, quads, count);
+            *passed = ShadeRasterQuadsWeighted<true, true>(setup, planes, primitive, diffuse, extras, quads, count);
             return true;
         case DiffuseFillPath::BlendXrgb:
-            *passed = ShadeRasterQuadsWeighted<false, true>(setup, planes, primitive, diffuse, quads, count);
+            *passed = ShadeRasterQuadsWeighted<false, true>(setup, planes, primitive, diffuse, extras, quads, count);
             return true;
         case DiffuseFillPath::WriteArgb:
-            *passed = ShadeRasterQuadsWeighted<true, false>(setup, planes, primitive, diffuse, quads, count);
+            *passed = ShadeRasterQuadsWeighted<true, false>(setup, planes, primitive, diffuse, extras, quads, count);
             return true;
         case DiffuseFillPath::WriteXrgb:
-            *passed = ShadeRasterQuadsWeighted<false, false>(setup, planes, primitive, diffuse, quads, count);
+            *passed = ShadeRasterQuadsWeighted<false, false>(setup, planes, primitive, diffuse, extras, quads, count);
             return true;
         case DiffuseFillPath::None:
         case DiffuseFillPath::BlendArgbAlphaOne: break;

@@ -1,13 +1,14 @@
 // The output merger of the fused fill paths (pixel_pipeline_diffuse_fill,
-// pixel_pipeline_texture_fill): for a merger with no fog, no alpha test, no
+// pixel_pipeline_texture_fill): for a merger with no alpha test, no
 // w-buffer and one A8R8G8B8 / X8R8G8B8 target with every channel written
 // and no sRGB, blending off or SRCALPHA / INVSRCALPHA ADD, the merger's
 // steps after the pixel stage on a quad whose source color is in SSE2
-// registers: depth/stencil as the merger runs it, then the blend or the
-// store (argb_quad_simd.h, the formulas of output_merger_target.cpp), so the
-// same bits as MergeQuad.
+// registers: fog (FillFog, pixel_fog.cpp's formulas), depth/stencil as the
+// merger runs it, then the blend or the store (argb_quad_simd.h, the
+// formulas of output_merger_target.cpp), so the same bits as MergeQuad.
 #pragma once
 
+#include "core/geometry/ff_fog_and_point_size.h"
 #include "core/raster/output_merger.h"
 #include "core/raster/triangle_interpolants.h"
 
@@ -16,6 +17,7 @@
 
 #if defined(__SSE2__)
 #include "core/raster/argb_quad_simd.h"
+#include "core/raster/quad_simd.h"
 #endif
 
 namespace soft9 {
@@ -26,8 +28,7 @@ enum class FillMergePath : uint8_t { None, BlendArgb, BlendXrgb, WriteArgb, Writ
 
 // Which of the fused merges `merger` allows (None: the general merger).
 inline FillMergePath FillMergePathOf(const OutputMergerSetup& merger) {
-    if (merger.fog.kind != PixelFogKind::None || merger.alphaTest.enabled || merger.compareW ||
-        merger.targetCount != 1)
+    if (merger.alphaTest.enabled || merger.compareW || merger.targetCount != 1)
         return FillMergePath::None;
     const ColorTargetSetup& target = merger.targets[0];
     if (!CanBlendSourceAlphaOver(target)) return FillMergePath::None;  // A/X8R8G8B8, all channels, no sRGB
@@ -91,6 +92,102 @@ inline __m128 FillPixelX(int32_t quadX, int32_t originX) {
 }
 inline __m128 FillPixelY(int32_t quadY, int32_t originY) {
     return _mm_add_ps(_mm_set1_ps(static_cast<float>(quadY - originY)), _mm_setr_ps(0.0f, 0.0f, 1.0f, 1.0f));
+}
+
+// The merger's fog (PixelFogQuad) on a quad's color in registers, the same
+// IEEE operations in the same order: the factor (FogFactor's formulas for
+// table fog from z or w, the saturated interpolated factor for vertex fog),
+// then fog + f * (color - fog) on r, g, b.
+class FillFog {
+public:
+    explicit FillFog(const PixelFogSetup& fog)
+        : setup_(fog), on_(fog.kind != PixelFogKind::None),
+          linearStep_(fog.kind == PixelFogKind::Table && fog.tableMode == D3DFOG_LINEAR && fog.end == fog.start),
+          linear_(fog.kind == PixelFogKind::Table && fog.tableMode == D3DFOG_LINEAR && !linearStep_),
+          end_(_mm_set1_ps(fog.end)), range_(_mm_set1_ps(fog.end - fog.start)), colorR_(_mm_set1_ps(fog.colorR)),
+          colorG_(_mm_set1_ps(fog.colorG)), colorB_(_mm_set1_ps(fog.colorB)) {}
+
+    bool on() const { return on_; }
+    bool table() const { return setup_.kind == PixelFogKind::Table; }
+    bool fromZ() const { return table() && !setup_.useW; }
+    bool fromW() const { return table() && setup_.useW; }
+
+    // Table fog's factor at the pixels' distance (depth-buffer z or eye w).
+    __m128 TableFactor(__m128 distance) const {
+        if (linear_) return SaturateLanes(_mm_div_ps(_mm_sub_ps(end_, distance), range_));
+        if (linearStep_) return _mm_and_ps(_mm_cmplt_ps(distance, end_), _mm_set1_ps(1.0f));  // d < end ? 1 : 0
+        // EXP and EXP2: std::exp per pixel, FogFactor itself.
+        alignas(16) float d[4], f[4];
+        _mm_store_ps(d, distance);
+        for (unsigned i = 0; i < 4; ++i) f[i] = FogFactor(setup_.tableMode, d[i], setup_.start, setup_.end, setup_.density);
+        return _mm_load_ps(f);
+    }
+
+    // Vertex fog's factor: the interpolated one saturated (NaN -> 0).
+    static __m128 VertexFactor(__m128 interpolated) { return SaturateLanes(interpolated); }
+
+    void Blend(__m128 factor, __m128& r, __m128& g, __m128& b) const {
+        r = _mm_add_ps(colorR_, _mm_mul_ps(factor, _mm_sub_ps(r, colorR_)));
+        g = _mm_add_ps(colorG_, _mm_mul_ps(factor, _mm_sub_ps(g, colorG_)));
+        b = _mm_add_ps(colorB_, _mm_mul_ps(factor, _mm_sub_ps(b, colorB_)));
+    }
+
+private:
+    PixelFogSetup setup_;
+    bool on_, linearStep_, linear_;
+    __m128 end_, range_, colorR_, colorG_, colorB_;
+};
+
+// Eye w as StartFragments derives it from the interpolated rhw: 1 / rhw,
+// 0 where rhw is 0.
+inline __m128 FillEyeW(__m128 rhw) {
+    return _mm_and_ps(_mm_div_ps(_mm_set1_ps(1.0f), rhw), _mm_cmpneq_ps(rhw, _mm_setzero_ps()));
+}
+
+// The planes a fused path reads for the merger's fog besides z: rhw (table
+// fog from w) or the interpolated fog factor (vertex fog; 1 when the draw
+// interpolates none, as StartFragments gives).
+struct FillFogPlanes {
+    FillPlaneLanes rhw, factor;
+    bool factorPlane = false;  // vertex fog with the factor interpolated
+
+    // False when the fog factor is a varying but no plane carries it.
+    bool Init(const FillFog& fog, const PixelFogSetup& setup, const InterpolantLayout& layout,
+              const TriangleInterpolants& planes) {
+        if (fog.fromW()) rhw = FillPlaneLanes(planes.rhw);
+        if (setup.kind != PixelFogKind::Vertex || !((layout.activeVaryings >> kVaryingFog) & 1u)) return true;
+        for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
+            if (planes.perspectiveComponent[j] == kVaryingFog * 4) {
+                factor = FillPlaneLanes(planes.perspective[j]);
+                factorPlane = true;
+                return true;
+            }
+        }
+        return false;
+    }
+    void Row(const FillFog& fog, __m128 y) {
+        if (fog.fromW()) rhw.Row(y);
+        if (factorPlane) factor.Row(y);
+    }
+    // The factor at the quad's pixels x; z: their depth-buffer z (read for
+    // table fog from z); inverseQ: 1 / q (read when not UnitWeight).
+    template <bool UnitWeight>
+    __m128 Factor(const FillFog& fog, __m128 x, __m128 z, __m128 inverseQ) const {
+        if (fog.fromZ()) return fog.TableFactor(z);
+        if (fog.fromW()) return fog.TableFactor(FillEyeW(rhw.At(x)));
+        if (!factorPlane) return FillFog::VertexFactor(_mm_set1_ps(1.0f));
+        __m128 value = factor.At(x);
+        if constexpr (!UnitWeight) value = _mm_mul_ps(value, inverseQ);
+        return FillFog::VertexFactor(value);
+    }
+};
+
+// D3DRS_SPECULARENABLE's AddSpecularColor on a saturated color in
+// registers: std::clamp(c + s, 0, 1) per channel (ClampUnitLanes).
+inline void AddFillSpecular(__m128 sr, __m128 sg, __m128 sb, __m128& r, __m128& g, __m128& b) {
+    r = ClampUnitLanes(_mm_add_ps(r, sr));
+    g = ClampUnitLanes(_mm_add_ps(g, sg));
+    b = ClampUnitLanes(_mm_add_ps(b, sb));
 }
 
 #endif  // __SSE2__

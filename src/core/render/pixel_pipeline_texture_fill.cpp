@@ -52,7 +52,7 @@ public:
     // (small triangles) building the cascade first cost more than shading.
     static bool MayApply(const PixelPipelineSetup& setup) {
         const TextureStageSetup& stages = setup.stages;
-        if (setup.shader.program || setup.specularEnable || stages.readsSpecular || stages.usesTemp) return false;
+        if (setup.shader.program || stages.readsSpecular || stages.usesTemp) return false;
         if (stages.stageCount == 0 || stages.textureReadMask == 0) return false;
         return !(stages.textureReadMask >> stages.stageCount);  // PREMODULATE's next-stage texel
     }
@@ -167,14 +167,25 @@ const AttributePlane* PerspectivePlane(const TriangleInterpolants& planes, unsig
 struct FillPlanes {
     bool diffuse = false;
     FillPlaneLanes lanes[4];
+    // SPECULARENABLE: the specular color's r, g, b planes (specularPlanes)
+    // or its saturated constant value (flat shading).
+    bool specular = false, specularPlanes = false;
+    FillPlaneLanes specularLanes[3];
+    __m128 specularConstant[3];
+    FillFogPlanes fog;
 };
 
-template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests>
+// Extras: the specular add or fog runs (false: neither, and the loop has
+// no branch for them).
+template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests, bool Extras>
 uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                                const MergePrimitive& primitive, FillCascade& cascade, FillRegisters& registers,
                                FillPlanes& fill, const RasterQuad* quads, unsigned count) {
     const bool counting = Tests && setup.occlusionSamples != nullptr;
-    const bool readsZ = Tests && setup.merger.depthStencil.run != nullptr;
+    const FillFog fog(setup.merger.fog);
+    const bool fogOn = Extras && fog.on();
+    const bool specularPlanes = Extras && fill.specular && fill.specularPlanes;
+    const bool readsZ = (Tests && setup.merger.depthStencil.run != nullptr) || (fogOn && fog.fromZ());
     FillPlaneLanes z(planes.z), weight(planes.weight);
     const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
     const unsigned stageCount = cascade.count();
@@ -201,10 +212,17 @@ uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleIn
             }
             if (readsZ) z.Row(y);
             if constexpr (!UnitWeight) weight.Row(y);
+            if constexpr (Extras) {
+                if (specularPlanes) {
+                    for (FillPlaneLanes& lanes : fill.specularLanes) lanes.Row(y);
+                }
+                if (fogOn) fill.fog.Row(fog, y);
+            }
         }
         const __m128 x = FillPixelX(quad.x, planes.originX);
         alignas(16) float depth[kQuadPixels];
-        if (readsZ) _mm_store_ps(depth, z.At(x));
+        const __m128 zx = readsZ ? z.At(x) : _mm_setzero_ps();
+        if (readsZ) _mm_store_ps(depth, zx);
         // InterpolatePerspective: q clamped to minimumWeight (MAXPS(q, min)),
         // then v * (1 / q).
         __m128 inverseQ = one;
@@ -233,14 +251,47 @@ uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleIn
             }
             RunFillOperations(stage, current);
         }
-        // The merger's saturation of the cascade's color.
+        __m128 cr = _mm_load_ps(registers.current.r), cg = _mm_load_ps(registers.current.g);
+        __m128 cb = _mm_load_ps(registers.current.b);
+        if constexpr (Extras) {
+            if (fill.specular) {
+                // AddSpecularColor after the cascade, the specular color
+                // saturated as ColorsFromVarying does.
+                if (specularPlanes) {
+                    AddFillSpecular(SaturateLanes(interpolate(fill.specularLanes[0])),
+                                    SaturateLanes(interpolate(fill.specularLanes[1])),
+                                    SaturateLanes(interpolate(fill.specularLanes[2])), cr, cg, cb);
+                } else {
+                    AddFillSpecular(fill.specularConstant[0], fill.specularConstant[1], fill.specularConstant[2], cr,
+                                    cg, cb);
+                }
+            }
+            if (fogOn) fog.Blend(fill.fog.Factor<UnitWeight>(fog, x, zx, inverseQ), cr, cg, cb);
+        }
+        // The merger's saturation of the color.
         const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests, AlphaOne>(
-            setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live, depth,
-            SaturateLanes(_mm_load_ps(registers.current.r)), SaturateLanes(_mm_load_ps(registers.current.g)),
-            SaturateLanes(_mm_load_ps(registers.current.b)), SaturateLanes(_mm_load_ps(registers.current.a)));
+            setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live, depth, SaturateLanes(cr),
+            SaturateLanes(cg), SaturateLanes(cb), SaturateLanes(_mm_load_ps(registers.current.a)));
         if (counting) passed += unsigned(__builtin_popcount(written));
     }
     return passed;
+}
+
+template <bool HasAlpha, bool Blend, bool AlphaOne, bool Extras>
+uint64_t ShadeTextureQuadsTested(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                                 const MergePrimitive& primitive, FillCascade& cascade, FillRegisters& registers,
+                                 FillPlanes& fill, const RasterQuad* quads, unsigned count) {
+    const bool tests = FillNeedsTests(setup.merger, setup.occlusionSamples);
+    if (planes.unitWeight) {
+        return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, true, true, Extras>(
+                           setup, planes, primitive, cascade, registers, fill, quads, count)
+                     : ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, true, false, Extras>(
+                           setup, planes, primitive, cascade, registers, fill, quads, count);
+    }
+    return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, false, true, Extras>(
+                       setup, planes, primitive, cascade, registers, fill, quads, count)
+                 : ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, false, false, Extras>(
+                       setup, planes, primitive, cascade, registers, fill, quads, count);
 }
 
 template <bool HasAlpha, bool Blend, bool AlphaOne>
@@ -248,17 +299,34 @@ uint64_t ShadeTextureQuadsWeighted(const PixelPipelineSetup& setup, const Triang
                                    const MergePrimitive& primitive, FillCascade& cascade,
                                    FillRegisters& registers, FillPlanes& fill, const RasterQuad* quads,
                                    unsigned count) {
-    const bool tests = FillNeedsTests(setup.merger, setup.occlusionSamples);
-    if (planes.unitWeight) {
-        return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, true, true>(setup, planes, primitive, cascade, registers,
-                                                                          fill, quads, count)
-                     : ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, true, false>(setup, planes, primitive, cascade,
+    return fill.specular || setup.merger.fog.kind != PixelFogKind::None
+               ? ShadeTextureQuadsTested<HasAlpha, Blend, AlphaOne, true>(setup, planes, primitive, cascade,
+                                                                          registers, fill, quads, count)
+               : ShadeTextureQuadsTested<HasAlpha, Blend, AlphaOne, false>(setup, planes, primitive, cascade,
                                                                            registers, fill, quads, count);
+}
+
+// The four (or three) components of a color varying: all planes (lanes),
+// or all constants (flat shading: `constant`); false when neither.
+bool FindColorPlanes(const TriangleInterpolants& planes, unsigned slot, unsigned componentCount,
+                     const AttributePlane** lanes, float* constant, bool* arePlanes) {
+    unsigned found = 0;
+    for (unsigned c = 0; c < componentCount; ++c)
+        found += (lanes[c] = PerspectivePlane(planes, slot * 4 + c)) != nullptr;
+    if (found == componentCount) {
+        *arePlanes = true;
+        return true;
     }
-    return tests ? ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, false, true>(setup, planes, primitive, cascade, registers,
-                                                                       fill, quads, count)
-                 : ShadeTextureQuadsWith<HasAlpha, Blend, AlphaOne, false, false>(setup, planes, primitive, cascade, registers,
-                                                                        fill, quads, count);
+    unsigned constants = 0;
+    for (unsigned j = 0; j < planes.constantCount; ++j) {
+        const unsigned component = planes.constantComponent[j];
+        if (component / 4 == slot && component % 4 < componentCount) {
+            constant[component % 4] = planes.constant[j];
+            ++constants;
+        }
+    }
+    *arePlanes = false;
+    return found == 0 && constants == componentCount;
 }
 
 }  // namespace
@@ -281,30 +349,34 @@ bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& s
     FillPlanes fill;
     if (cascade.readsDiffuse()) {
         const AttributePlane* diffuse[4];
-        unsigned found = 0;
-        for (unsigned c = 0; c < 4; ++c)
-            found += (diffuse[c] = PerspectivePlane(planes, kVaryingDiffuse * 4 + c)) != nullptr;
-        if (found == 4) {
-            fill.diffuse = true;
+        float value[4] = {};
+        if (!FindColorPlanes(planes, kVaryingDiffuse, 4, diffuse, value, &fill.diffuse)) return false;
+        if (fill.diffuse) {
             for (unsigned c = 0; c < 4; ++c) fill.lanes[c] = FillPlaneLanes(*diffuse[c]);
         } else {
             // Flat shading: the provoking vertex's color at every pixel,
             // saturated once for the batch.
-            float value[4];
-            unsigned constants = 0;
-            for (unsigned j = 0; j < planes.constantCount; ++j) {
-                const unsigned component = planes.constantComponent[j];
-                if (component / 4 == kVaryingDiffuse) {
-                    value[component % 4] = planes.constant[j];
-                    ++constants;
-                }
-            }
-            if (found != 0 || constants != 4) return false;
             float* const rows[4] = {registers.diffuse.r, registers.diffuse.g, registers.diffuse.b,
                                     registers.diffuse.a};
             for (unsigned c = 0; c < 4; ++c) _mm_store_ps(rows[c], SaturateLanes(_mm_set1_ps(value[c])));
         }
     }
+    if (setup.specularEnable) {
+        const AttributePlane* specular[3];
+        float value[3] = {};
+        if (!FindColorPlanes(planes, kVaryingSpecular, 3, specular, value, &fill.specularPlanes)) return false;
+        fill.specular = true;
+        for (unsigned c = 0; c < 3; ++c) {
+            if (fill.specularPlanes) {
+                fill.specularLanes[c] = FillPlaneLanes(*specular[c]);
+            } else {
+                fill.specularConstant[c] = SaturateLanes(_mm_set1_ps(value[c]));
+            }
+        }
+    }
+    if (setup.merger.fog.kind != PixelFogKind::None &&
+        !fill.fog.Init(FillFog(setup.merger.fog), setup.merger.fog, setup.layout, planes))
+        return false;
     // The coordinates each sampled stage reads: u, v, and w for cube and
     // volume textures (SampleQuad does not read w of a 2-D texture).
     for (unsigned i = 0; i < cascade.count(); ++i) {
