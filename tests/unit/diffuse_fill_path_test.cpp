@@ -74,6 +74,7 @@ struct Scene {
         if (depthTest) targets.depthStencil = &depthView;
         EXPECT_TRUE(BuildOutputMergerSetup(RenderStates(blend, depthTest).data(), targets, OutputMergerDrawInputs{},
                                            &setup.merger));
+        setup.fill = ChooseFillPath(setup);
     }
 };
 
@@ -152,6 +153,9 @@ TEST(DiffuseFillPath, TakenForTheStatesItCovers) {
     for (const Variant& v : kVariants) {
         Scene scene(v.format, v.blend, v.depthTest);
         EXPECT_EQ(DiffuseFillPathOf(scene.setup), v.path);
+        EXPECT_EQ(scene.setup.fill.stages, FillStages::Diffuse);
+        EXPECT_EQ(scene.setup.fill.merge, v.path);
+        EXPECT_EQ(scene.setup.fill.interpolatedDiffuse, v.path);
     }
 }
 
@@ -162,9 +166,20 @@ TEST(DiffuseFillPath, NotTakenForOtherStates) {
     Scene partialMask(D3DFMT_A8R8G8B8, true, false);
     partialMask.setup.merger.targets[0].writeMask = 0x7;
     EXPECT_EQ(DiffuseFillPathOf(partialMask.setup), DiffuseFillPath::None);
+    // The specular add and fog: the triangle form only (ShadeTriangleQuads),
+    // not the interpolated-quad one.
     Scene specular(D3DFMT_A8R8G8B8, true, false);
     specular.setup.specularEnable = true;
     EXPECT_EQ(DiffuseFillPathOf(specular.setup), DiffuseFillPath::None);
+    EXPECT_EQ(ChooseFillPath(specular.setup).stages, FillStages::Diffuse);
+    EXPECT_EQ(ChooseFillPath(specular.setup).interpolatedDiffuse, DiffuseFillPath::None);
+    Scene fog(D3DFMT_A8R8G8B8, true, false);
+    fog.setup.merger.fog.kind = PixelFogKind::Vertex;
+    EXPECT_EQ(DiffuseFillPathOf(fog.setup), DiffuseFillPath::None);
+    EXPECT_EQ(ChooseFillPath(fog.setup).stages, FillStages::Diffuse);
+    Scene shader(D3DFMT_A8R8G8B8, true, false);
+    shader.setup.merger.compareW = true;  // the w-buffer
+    EXPECT_EQ(ChooseFillPath(shader.setup).stages, FillStages::None);
     Scene factor(D3DFMT_A8R8G8B8, true, false);
     TextureStageState stageState;
     stageState.Reset();
@@ -267,6 +282,223 @@ TEST(DiffuseFillPath, CountsPassedPixels) {
                           batch.coverage.data(), count);
         EXPECT_EQ(fusedCount.load(), generalCount.load());
         EXPECT_GT(fusedCount.load(), 0u);
+    }
+}
+
+// D3DRS_SPECULARENABLE and the merger's fog on the triangle form of the
+// path (geometry_lit's and scene's untextured states): table fog LINEAR,
+// EXP and EXP2 from z or w, LINEAR with FOGSTART == FOGEND, vertex fog with
+// and without an interpolated factor, each with the specular add on and
+// off, against InterpolateQuad + the general path bit for bit.
+struct FogCase {
+    const char* name;
+    PixelFogState state;
+    bool factorVarying;  // the draw interpolates the vertex fog factor
+};
+
+PixelFogState TableFog(DWORD mode, bool useW, float start, float end, float density) {
+    PixelFogState state;
+    state.fogEnable = true;
+    state.tableMode = mode;
+    state.useW = useW;
+    state.start = start;
+    state.end = end;
+    state.density = density;
+    state.color = 0x80FF8020u;
+    return state;
+}
+
+std::vector<FogCase> FogCases() {
+    PixelFogState vertex;
+    vertex.fogEnable = true;
+    vertex.vertexFog = true;
+    vertex.color = 0x00406080u;
+    return {
+        {"no fog", PixelFogState{}, false},
+        {"linear z", TableFog(D3DFOG_LINEAR, false, 0.25f, 0.4f, 1.0f), false},
+        {"linear w", TableFog(D3DFOG_LINEAR, true, 2.0f, 6.0f, 1.0f), false},
+        {"linear z, start == end", TableFog(D3DFOG_LINEAR, false, 0.3f, 0.3f, 1.0f), false},
+        {"exp z", TableFog(D3DFOG_EXP, false, 0.0f, 1.0f, 3.0f), false},
+        {"exp2 w", TableFog(D3DFOG_EXP2, true, 0.0f, 1.0f, 0.3f), false},
+        {"exp2 z", TableFog(D3DFOG_EXP2, false, 0.0f, 1.0f, 4.0f), false},
+        {"vertex", vertex, true},
+        {"vertex, no factor interpolated", vertex, false},
+    };
+}
+
+// Diffuse, specular and fog planes; rhw crosses 0 in the rhwThroughZero
+// form (w = 1 / rhw, 0 where rhw is 0).
+TriangleInterpolants SpecularFogPlanes(bool unitWeight, bool factorVarying, bool rhwThroughZero) {
+    TriangleInterpolants planes{};
+    planes.originX = 3;
+    planes.originY = 5;
+    planes.z = {0.3f, 0.011f, -0.007f};
+    planes.rhw = rhwThroughZero ? AttributePlane{0.0f, 0.0f, 0.0f} : AttributePlane{0.4f, -0.02f, 0.015f};
+    planes.weight = unitWeight ? AttributePlane{1.0f, 0.0f, 0.0f} : AttributePlane{0.9f, -0.031f, 0.017f};
+    planes.minimumWeight = unitWeight ? 0.5f : 0.2f;
+    planes.unitWeight = unitWeight;
+    planes.readsRhw = true;
+    const AttributePlane diffuse[4] = {
+        {0.2f, 0.07f, -0.01f}, {1.2f, -0.09f, 0.03f}, {-0.1f, 0.013f, 0.05f}, {0.6f, -0.02f, 0.041f}};
+    const AttributePlane specular[4] = {
+        {0.3f, 0.05f, -0.02f}, {0.8f, 0.04f, 0.01f}, {-0.2f, 0.06f, 0.03f}, {0.5f, 0.0f, 0.0f}};
+    const AttributePlane fog[4] = {{0.9f, -0.08f, 0.03f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
+    for (unsigned c = 0; c < 4; ++c) {
+        planes.perspective[planes.perspectiveCount] = specular[c];
+        planes.perspectiveComponent[planes.perspectiveCount++] = uint8_t(kVaryingSpecular * 4 + c);
+        planes.perspective[planes.perspectiveCount] = diffuse[c];
+        planes.perspectiveComponent[planes.perspectiveCount++] = uint8_t(kVaryingDiffuse * 4 + c);
+    }
+    if (factorVarying) {
+        for (unsigned c = 0; c < 4; ++c) {
+            planes.perspective[planes.perspectiveCount] = fog[c];
+            planes.perspectiveComponent[planes.perspectiveCount++] = uint8_t(kVaryingFog * 4 + c);
+        }
+    }
+    return planes;
+}
+
+void SetSpecularAndFog(Scene& scene, bool specular, const FogCase& fog) {
+    PixelPipelineSetup& setup = scene.setup;
+    setup.specularEnable = specular;
+    if (specular) setup.layout.activeVaryings |= 1u << kVaryingSpecular;
+    if (fog.factorVarying) setup.layout.activeVaryings |= 1u << kVaryingFog;
+    setup.merger.fog = MakePixelFogSetup(fog.state);
+    setup.fill = ChooseFillPath(setup);
+}
+
+std::vector<RasterQuad> AllQuads() {
+    std::vector<RasterQuad> raster;
+    for (int32_t qy = 0; qy < int32_t(kSize); qy += 2)
+        for (int32_t qx = 0; qx < int32_t(kSize); qx += 2)
+            raster.push_back({qx, qy, uint32_t(1 + (qx * 3 + qy * 5) % 15)});
+    raster.push_back({2, 6, 15});  // a quad drawn twice (depth and blending see the first)
+    return raster;
+}
+
+void DrawGeneral(Scene& scene, const TriangleInterpolants& planes, const std::vector<RasterQuad>& raster) {
+    Batch batch;
+    for (const RasterQuad& quad : raster) {
+        QuadInterpolants interpolated{};
+        InterpolateQuad(planes, quad.x, quad.y, &interpolated);
+        batch.quads.push_back(interpolated);
+        batch.x.push_back(quad.x);
+        batch.y.push_back(quad.y);
+        batch.coverage.push_back(quad.coverage);
+    }
+    ShadeQuadsGeneral(scene.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
+                      batch.coverage.data(), unsigned(raster.size()));
+}
+
+TEST(DiffuseFillPath, SpecularAndFogMatchInterpolatedGeneralPath) {
+    const std::vector<RasterQuad> raster = AllQuads();
+    for (const FogCase& fog : FogCases()) {
+        for (unsigned form = 0; form < 8; ++form) {
+            const bool unitWeight = form & 1, specular = (form >> 1) & 1, rhwThroughZero = (form >> 2) & 1;
+            const TriangleInterpolants planes = SpecularFogPlanes(unitWeight, fog.factorVarying, rhwThroughZero);
+            for (const Variant& v : kVariants) {
+                Scene fused(v.format, v.blend, v.depthTest), general(v.format, v.blend, v.depthTest);
+                SetSpecularAndFog(fused, specular, fog);
+                SetSpecularAndFog(general, specular, fog);
+                // Half the forms count for an occlusion query (the loop's
+                // test branch without a depth test).
+                const bool counting = form < 4;
+                std::atomic<uint64_t> fusedCount{0}, generalCount{0};
+                if (counting) {
+                    fused.setup.occlusionSamples = &fusedCount;
+                    general.setup.occlusionSamples = &generalCount;
+                }
+                const std::string where = std::string(fog.name) + ", form " + std::to_string(form) + ", format " +
+                                          std::to_string(v.format) + ", blend " + std::to_string(v.blend) +
+                                          ", depth " + std::to_string(v.depthTest);
+                ASSERT_EQ(fused.setup.fill.stages, FillStages::Diffuse) << where;
+                uint64_t passed = 0;
+                ASSERT_TRUE(ShadeDiffuseFillRasterQuads(fused.setup.fill.merge, fused.setup, planes, MergePrimitive{},
+                                                        raster.data(), unsigned(raster.size()), &passed))
+                    << where;
+                DrawGeneral(general, planes, raster);
+                EXPECT_EQ(fused.color, general.color) << where;
+                EXPECT_EQ(0, std::memcmp(fused.depth.data(), general.depth.data(), fused.depth.size() * 4))
+                    << where;
+                if (counting) {
+                    EXPECT_EQ(passed, generalCount.load()) << where;
+                }
+            }
+        }
+    }
+}
+
+// Flat specular (constants) is not this path's: it declines the triangle,
+// drawing nothing, and ShadeTriangleQuads takes the general path.
+TEST(DiffuseFillPath, DeclinesFlatSpecular) {
+    TriangleInterpolants planes = SpecularFogPlanes(true, false, false);
+    unsigned kept = 0;
+    for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
+        if (planes.perspectiveComponent[j] / 4 == kVaryingSpecular) {
+            planes.constant[planes.constantCount] = 0.5f;
+            planes.constantComponent[planes.constantCount++] = planes.perspectiveComponent[j];
+            continue;
+        }
+        planes.perspective[kept] = planes.perspective[j];
+        planes.perspectiveComponent[kept++] = planes.perspectiveComponent[j];
+    }
+    planes.perspectiveCount = kept;
+    Scene fused(D3DFMT_A8R8G8B8, false, false), general(D3DFMT_A8R8G8B8, false, false);
+    SetSpecularAndFog(fused, true, FogCases()[0]);
+    SetSpecularAndFog(general, true, FogCases()[0]);
+    const std::vector<uint32_t> before = fused.color;
+    const std::vector<RasterQuad> raster = AllQuads();
+    uint64_t passed = 0;
+    EXPECT_FALSE(ShadeDiffuseFillRasterQuads(fused.setup.fill.merge, fused.setup, planes, MergePrimitive{},
+                                             raster.data(), unsigned(raster.size()), &passed));
+    EXPECT_EQ(fused.color, before);
+    ShadeTriangleQuads(fused.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
+    DrawGeneral(general, planes, raster);
+    EXPECT_EQ(fused.color, general.color);
+}
+
+// The D3D9 formulas, computed here, for SPECULARENABLE with LINEAR table
+// fog from z written into A8R8G8B8: color = saturate(diffuse), rgb =
+// min(1, rgb + saturate(specular)) (the specular add saturates), f =
+// saturate((end - z) / (end - start)) (partA2 R-A2.15.9), rgb = f * rgb +
+// (1 - f) * FOGCOLOR.rgb, alpha untouched (R-A2.15.4), stored as round(x *
+// 255). The fog blend's rounding may differ by one step from this form
+// (the pipeline evaluates fog + f * (c - fog)), so bytes may differ by 1.
+TEST(DiffuseFillPath, SpecularAndLinearFogFollowTheFormulas) {
+    const FogCase linear{"linear z", TableFog(D3DFOG_LINEAR, false, 0.25f, 0.4f, 1.0f), false};
+    const TriangleInterpolants planes = SpecularFogPlanes(true, false, false);
+    Scene scene(D3DFMT_A8R8G8B8, false, false);
+    SetSpecularAndFog(scene, true, linear);
+    const std::vector<RasterQuad> raster = AllQuads();
+    ShadeTriangleQuads(scene.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
+    const float fogColor[3] = {1.0f, float(0x80) / 255.0f, float(0x20) / 255.0f};
+    const auto plane = [&](unsigned component, float x, float y) {
+        for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
+            if (planes.perspectiveComponent[j] == component) {
+                const AttributePlane& p = planes.perspective[j];
+                return p.atOrigin + p.ddx * (x - float(planes.originX)) + p.ddy * (y - float(planes.originY));
+            }
+        }
+        return 0.0f;
+    };
+    for (const RasterQuad& quad : raster) {
+        for (unsigned i = 0; i < 4; ++i) {
+            if (!((quad.coverage >> i) & 1u)) continue;
+            const float x = float(quad.x) + float(i & 1), y = float(quad.y) + float(i >> 1);
+            const float z = planes.z.atOrigin + planes.z.ddx * (x - 3.0f) + planes.z.ddy * (y - 5.0f);
+            const float f = Saturate((0.4f - z) / (0.4f - 0.25f));
+            const uint32_t pixel = scene.color[unsigned(y) * kSize + unsigned(x)];
+            const unsigned shifts[3] = {16, 8, 0};
+            for (unsigned c = 0; c < 3; ++c) {
+                float value = Saturate(plane(kVaryingDiffuse * 4 + c, x, y));
+                value = std::min(1.0f, value + Saturate(plane(kVaryingSpecular * 4 + c, x, y)));
+                value = f * value + (1.0f - f) * fogColor[c];
+                const int expected = int(Unorm8(Saturate(value)));
+                const int actual = int((pixel >> shifts[c]) & 0xFFu);
+                EXPECT_LE(std::abs(actual - expected), 1) << "pixel " << x << "," << y << " channel " << c;
+            }
+            EXPECT_EQ(pixel >> 24, Unorm8(Saturate(plane(kVaryingDiffuse * 4 + 3, x, y))));
+        }
     }
 }
 

@@ -187,6 +187,7 @@ struct Scene {
         if (depthTest) targets.depthStencil = &depthView;
         EXPECT_TRUE(BuildOutputMergerSetup(RenderStates(blend, depthTest, alphaOne).data(), targets, OutputMergerDrawInputs{},
                                            &setup.merger));
+        setup.fill = ChooseFillPath(setup);
     }
 };
 
@@ -281,6 +282,8 @@ TEST(TextureFillPath, TakenForTheStatesItCovers) {
             auto scene = std::make_unique<Scene>(cascade, target.format, target.blend, target.depthTest,
                                                      target.alphaOne);
             EXPECT_TRUE(TextureFillApplies(scene->setup)) << cascade.name;
+            EXPECT_EQ(scene->setup.fill.stages, FillStages::Texture) << cascade.name;
+            EXPECT_EQ(scene->setup.fill.merge, FillMergePathOf(scene->setup.merger)) << cascade.name;
             if (target.alphaOne) {
                 EXPECT_EQ(FillMergePathOf(scene->setup.merger), target.format == D3DFMT_A8R8G8B8
                                                                     ? FillMergePath::BlendArgbAlphaOne
@@ -299,9 +302,9 @@ TEST(TextureFillPath, NotTakenForOtherStates) {
     auto partialMask = fresh();
     partialMask->setup.merger.targets[0].writeMask = 0x7;
     EXPECT_FALSE(TextureFillApplies(partialMask->setup));
-    auto specular = fresh();
-    specular->setup.specularEnable = true;
-    EXPECT_FALSE(TextureFillApplies(specular->setup));
+    auto wBuffer = fresh();
+    wBuffer->setup.merger.compareW = true;
+    EXPECT_FALSE(TextureFillApplies(wBuffer->setup));
     auto projected = fresh();
     projected->setup.sampling[1].projected = true;
     EXPECT_FALSE(TextureFillApplies(projected->setup));
@@ -361,6 +364,129 @@ TEST(TextureFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
                 EXPECT_EQ(fusedCount.load(), generalCount.load()) << where;
                 if (target.count) {
                     EXPECT_GT(fusedCount.load(), 0u) << where;
+                }
+            }
+        }
+    }
+}
+
+// D3DRS_SPECULARENABLE and the merger's fog on the fused path: the
+// specular color added after the cascade (Gouraud planes or flat
+// constants) and table fog (LINEAR, EXP, EXP2, from z or w, LINEAR with
+// FOGSTART == FOGEND) or vertex fog (with and without an interpolated fog
+// factor), each against InterpolateQuad + the general path, bit for bit.
+struct FogCase {
+    const char* name;
+    PixelFogState state;
+    bool factorVarying;  // the draw interpolates the vertex fog factor
+};
+
+std::vector<FogCase> FogCases() {
+    const auto table = [](DWORD mode, bool useW, float start, float end, float density) {
+        PixelFogState state;
+        state.fogEnable = true;
+        state.tableMode = mode;
+        state.useW = useW;
+        state.start = start;
+        state.end = end;
+        state.density = density;
+        state.color = 0x80FF8020u;
+        return state;
+    };
+    PixelFogState vertex;
+    vertex.fogEnable = true;
+    vertex.vertexFog = true;
+    vertex.color = 0x00406080u;
+    return {
+        {"no fog", PixelFogState{}, false},
+        {"linear z", table(D3DFOG_LINEAR, false, 0.25f, 0.4f, 1.0f), false},
+        {"linear w", table(D3DFOG_LINEAR, true, 2.0f, 6.0f, 1.0f), false},
+        {"linear z, start == end", table(D3DFOG_LINEAR, false, 0.3f, 0.3f, 1.0f), false},
+        {"exp z", table(D3DFOG_EXP, false, 0.0f, 1.0f, 3.0f), false},
+        {"exp2 w", table(D3DFOG_EXP2, true, 0.0f, 1.0f, 0.3f), false},
+        {"exp w", table(D3DFOG_EXP, true, 0.0f, 1.0f, 0.2f), false},
+        {"vertex", vertex, true},
+        {"vertex, no factor interpolated", vertex, false},
+    };
+}
+
+// The planes of Planes() with the specular color (planes, or constants
+// when flat), eye w (rhw, read by the general path) and the fog factor.
+void AddSpecularAndFog(TriangleInterpolants* planes, bool flat, bool factorVarying) {
+    planes->readsRhw = true;
+    planes->rhw = {0.4f, -0.02f, 0.015f};  // w from about 1.6 to 15 over the target
+    const AttributePlane specular[4] = {
+        {0.3f, 0.05f, -0.02f}, {0.8f, 0.04f, 0.01f}, {-0.2f, 0.06f, 0.03f}, {0.5f, 0.0f, 0.0f}};
+    const float flatSpecular[4] = {0.6f, kNaN, -0.5f, 0.2f};
+    for (unsigned c = 0; c < 4; ++c) {
+        if (flat) {
+            planes->constant[planes->constantCount] = flatSpecular[c];
+            planes->constantComponent[planes->constantCount++] = uint8_t(kVaryingSpecular * 4 + c);
+        } else {
+            planes->perspective[planes->perspectiveCount] = specular[c];
+            planes->perspectiveComponent[planes->perspectiveCount++] = uint8_t(kVaryingSpecular * 4 + c);
+        }
+    }
+    if (factorVarying) {
+        // Crosses 0 and 1 over the target: the factor's clamp matters.
+        const AttributePlane fog[4] = {{0.9f, -0.08f, 0.03f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
+        for (unsigned c = 0; c < 4; ++c) {
+            planes->perspective[planes->perspectiveCount] = fog[c];
+            planes->perspectiveComponent[planes->perspectiveCount++] = uint8_t(kVaryingFog * 4 + c);
+        }
+    }
+}
+
+void SetSpecularAndFog(Scene& scene, bool specular, const FogCase& fog) {
+    PixelPipelineSetup& setup = scene.setup;
+    setup.specularEnable = specular;
+    if (specular) setup.layout.activeVaryings |= 1u << kVaryingSpecular;
+    if (fog.factorVarying) setup.layout.activeVaryings |= 1u << kVaryingFog;
+    setup.merger.fog = MakePixelFogSetup(fog.state);
+    setup.fill = ChooseFillPath(setup);
+}
+
+TEST(TextureFillPath, SpecularAndFogMatchInterpolatedGeneralPath) {
+    const std::vector<RasterQuad> raster = RasterQuads();
+    const CascadeCase* cascades[] = {&Cascades()[0], &Cascades()[3]};
+    const Target targets[] = {kTargets[0], kTargets[3], kTargets[4], kTargets[8]};
+    for (const CascadeCase* cascade : cascades) {
+        for (const Target& target : targets) {
+            for (const FogCase& fog : FogCases()) {
+                for (unsigned variant = 0; variant < 8; ++variant) {
+                    const bool unitWeight = variant & 1, flat = (variant >> 1) & 1, specular = (variant >> 2) & 1;
+                    TriangleInterpolants planes = Planes(unsigned(cascade->stages.size()), unitWeight, flat, variant);
+                    AddSpecularAndFog(&planes, flat, fog.factorVarying);
+                    auto fused = std::make_unique<Scene>(*cascade, target.format, target.blend, target.depthTest,
+                                                         target.alphaOne);
+                    auto general = std::make_unique<Scene>(*cascade, target.format, target.blend,
+                                                           target.depthTest, target.alphaOne);
+                    SetSpecularAndFog(*fused, specular, fog);
+                    SetSpecularAndFog(*general, specular, fog);
+                    std::atomic<uint64_t> fusedCount{0}, generalCount{0};
+                    if (target.count) {
+                        fused->setup.occlusionSamples = &fusedCount;
+                        general->setup.occlusionSamples = &generalCount;
+                    }
+                    const std::string where = std::string(cascade->name) + ", " + fog.name + ", variant " +
+                                              std::to_string(variant) + ", format " + std::to_string(target.format) +
+                                              ", blend " + std::to_string(target.blend) + ", depth " +
+                                              std::to_string(target.depthTest);
+                    ASSERT_EQ(fused->setup.fill.stages, FillStages::Texture) << where;
+                    const std::vector<uint32_t> before = fused->color;
+                    uint64_t passed = 0;
+                    ASSERT_TRUE(ShadeTextureFillRasterQuads(fused->setup.fill.merge, fused->setup, planes,
+                                                            MergePrimitive{}, raster.data(), unsigned(raster.size()),
+                                                            &passed))
+                        << where;
+                    DrawGeneral(*general, planes, raster);
+                    EXPECT_EQ(fused->color, general->color) << where;
+                    EXPECT_NE(fused->color, before) << where;
+                    EXPECT_EQ(0, std::memcmp(fused->depth.data(), general->depth.data(), fused->depth.size() * 4))
+                        << where;
+                    if (target.count) {
+                        EXPECT_EQ(passed, generalCount.load()) << where;
+                    }
                 }
             }
         }

@@ -306,27 +306,35 @@ uint64_t ShadeTextureQuadsWeighted(const PixelPipelineSetup& setup, const Triang
                                                                            registers, fill, quads, count);
 }
 
-// The four (or three) components of a color varying: all planes (lanes),
-// or all constants (flat shading: `constant`); false when neither.
-bool FindColorPlanes(const TriangleInterpolants& planes, unsigned slot, unsigned componentCount,
-                     const AttributePlane** lanes, float* constant, bool* arePlanes) {
+// The first componentCount components of a color varying: all planes
+// (Gouraud), or all constants (flat shading); usable false when neither.
+struct ColorPlanes {
+    bool usable = false, arePlanes = false;
+    const AttributePlane* lanes[4] = {nullptr, nullptr, nullptr, nullptr};
+    float constant[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+};
+
+ColorPlanes FindColorPlanes(const TriangleInterpolants& planes, unsigned slot, unsigned componentCount) {
+    ColorPlanes out;
     unsigned found = 0;
-    for (unsigned c = 0; c < componentCount; ++c)
-        found += (lanes[c] = PerspectivePlane(planes, slot * 4 + c)) != nullptr;
+    for (unsigned c = 0; c < componentCount; ++c) {
+        out.lanes[c] = PerspectivePlane(planes, slot * 4 + c);
+        if (out.lanes[c]) ++found;
+    }
     if (found == componentCount) {
-        *arePlanes = true;
-        return true;
+        out.usable = out.arePlanes = true;
+        return out;
     }
     unsigned constants = 0;
     for (unsigned j = 0; j < planes.constantCount; ++j) {
         const unsigned component = planes.constantComponent[j];
         if (component / 4 == slot && component % 4 < componentCount) {
-            constant[component % 4] = planes.constant[j];
+            out.constant[component % 4] = planes.constant[j];
             ++constants;
         }
     }
-    *arePlanes = false;
-    return found == 0 && constants == componentCount;
+    out.usable = found == 0 && constants == componentCount;
+    return out;
 }
 
 }  // namespace
@@ -348,29 +356,29 @@ bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& s
 
     FillPlanes fill;
     if (cascade.readsDiffuse()) {
-        const AttributePlane* diffuse[4];
-        float value[4] = {};
-        if (!FindColorPlanes(planes, kVaryingDiffuse, 4, diffuse, value, &fill.diffuse)) return false;
+        const ColorPlanes diffuse = FindColorPlanes(planes, kVaryingDiffuse, 4);
+        if (!diffuse.usable) return false;
+        fill.diffuse = diffuse.arePlanes;
         if (fill.diffuse) {
-            for (unsigned c = 0; c < 4; ++c) fill.lanes[c] = FillPlaneLanes(*diffuse[c]);
+            for (unsigned c = 0; c < 4; ++c) fill.lanes[c] = FillPlaneLanes(*diffuse.lanes[c]);
         } else {
             // Flat shading: the provoking vertex's color at every pixel,
             // saturated once for the batch.
             float* const rows[4] = {registers.diffuse.r, registers.diffuse.g, registers.diffuse.b,
                                     registers.diffuse.a};
-            for (unsigned c = 0; c < 4; ++c) _mm_store_ps(rows[c], SaturateLanes(_mm_set1_ps(value[c])));
+            for (unsigned c = 0; c < 4; ++c) _mm_store_ps(rows[c], SaturateLanes(_mm_set1_ps(diffuse.constant[c])));
         }
     }
     if (setup.specularEnable) {
-        const AttributePlane* specular[3];
-        float value[3] = {};
-        if (!FindColorPlanes(planes, kVaryingSpecular, 3, specular, value, &fill.specularPlanes)) return false;
+        const ColorPlanes specular = FindColorPlanes(planes, kVaryingSpecular, 3);
+        if (!specular.usable) return false;
         fill.specular = true;
+        fill.specularPlanes = specular.arePlanes;
         for (unsigned c = 0; c < 3; ++c) {
             if (fill.specularPlanes) {
-                fill.specularLanes[c] = FillPlaneLanes(*specular[c]);
+                fill.specularLanes[c] = FillPlaneLanes(*specular.lanes[c]);
             } else {
-                fill.specularConstant[c] = SaturateLanes(_mm_set1_ps(value[c]));
+                fill.specularConstant[c] = SaturateLanes(_mm_set1_ps(specular.constant[c]));
             }
         }
     }
