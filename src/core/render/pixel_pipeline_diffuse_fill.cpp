@@ -67,7 +67,7 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
                               const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                               DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
     const bool counting = Tests && setup.occlusionSamples != nullptr;
-    const FillFog fog(setup.merger.fog);
+    FillFogPlanes& fog = extras.fog;
     const bool fogOn = Extras && fog.on();
     const bool specular = Extras && extras.specular;
     const bool readsZ = (Tests && setup.merger.depthStencil.run != nullptr) || (fogOn && fog.fromZ());
@@ -95,13 +95,16 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
                 if (specular) {
                     for (FillPlaneLanes& lanes : extras.specularLanes) lanes.Row(y);
                 }
-                if (fogOn) extras.fog.Row(fog, y);
+                if (fogOn) extras.fog.Row(y);
             }
         }
         const __m128 x = FillPixelX(quad.x, planes.originX);
         alignas(16) float depth[kQuadPixels];
-        const __m128 zx = readsZ ? z.At(x) : _mm_setzero_ps();
-        if (readsZ) _mm_store_ps(depth, zx);
+        __m128 zx = _mm_setzero_ps();
+        if (readsZ) {
+            zx = z.At(x);
+            _mm_store_ps(depth, zx);
+        }
         __m128 vr = r.At(x), vg = g.At(x), vb = b.At(x), va = a.At(x);
         __m128 inverseQ = one;
         if constexpr (!UnitWeight) {
@@ -129,7 +132,7 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
                                 SaturateLanes(interpolate(extras.specularLanes[1])),
                                 SaturateLanes(interpolate(extras.specularLanes[2])), vr, vg, vb);
             }
-            if (fogOn) fog.Blend(extras.fog.Factor<UnitWeight>(fog, x, zx, inverseQ), vr, vg, vb);
+            if (fogOn) fog.Apply<UnitWeight>(x, zx, inverseQ, vr, vg, vb);
             // The merger's saturation.
             vr = SaturateLanes(vr);
             vg = SaturateLanes(vg);
@@ -224,7 +227,7 @@ bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup&
         extras.specular = true;
     }
     if (setup.merger.fog.kind != PixelFogKind::None &&
-        !extras.fog.Init(FillFog(setup.merger.fog), setup.merger.fog, setup.layout, planes))
+        !extras.fog.Init(setup.merger.fog, setup.layout, planes))
         return false;
     switch (path) {
         case DiffuseFillPath::BlendArgb:

@@ -100,6 +100,7 @@ inline __m128 FillPixelY(int32_t quadY, int32_t originY) {
 // then fog + f * (color - fog) on r, g, b.
 class FillFog {
 public:
+    FillFog() = default;  // no fog
     explicit FillFog(const PixelFogSetup& fog)
         : setup_(fog), on_(fog.kind != PixelFogKind::None),
           linearStep_(fog.kind == PixelFogKind::Table && fog.tableMode == D3DFOG_LINEAR && fog.end == fog.start),
@@ -134,7 +135,7 @@ public:
 
 private:
     PixelFogSetup setup_;
-    bool on_, linearStep_, linear_;
+    bool on_ = false, linearStep_ = false, linear_ = false;
     __m128 end_, range_, colorR_, colorG_, colorB_;
 };
 
@@ -144,16 +145,17 @@ inline __m128 FillEyeW(__m128 rhw) {
     return _mm_and_ps(_mm_div_ps(_mm_set1_ps(1.0f), rhw), _mm_cmpneq_ps(rhw, _mm_setzero_ps()));
 }
 
-// The planes a fused path reads for the merger's fog besides z: rhw (table
-// fog from w) or the interpolated fog factor (vertex fog; 1 when the draw
-// interpolates none, as StartFragments gives).
+// The merger's fog for a fused path's batch: FillFog and the planes it
+// reads besides z: rhw (table fog from w) or the interpolated fog factor
+// (vertex fog; 1 when the draw interpolates none, as StartFragments gives).
 struct FillFogPlanes {
+    FillFog fog;  // off until Init
     FillPlaneLanes rhw, factor;
     bool factorPlane = false;  // vertex fog with the factor interpolated
 
     // False when the fog factor is a varying but no plane carries it.
-    bool Init(const FillFog& fog, const PixelFogSetup& setup, const InterpolantLayout& layout,
-              const TriangleInterpolants& planes) {
+    bool Init(const PixelFogSetup& setup, const InterpolantLayout& layout, const TriangleInterpolants& planes) {
+        fog = FillFog(setup);
         if (fog.fromW()) rhw = FillPlaneLanes(planes.rhw);
         if (setup.kind != PixelFogKind::Vertex || !((layout.activeVaryings >> kVaryingFog) & 1u)) return true;
         for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
@@ -165,14 +167,23 @@ struct FillFogPlanes {
         }
         return false;
     }
-    void Row(const FillFog& fog, __m128 y) {
+    bool on() const { return fog.on(); }
+    bool fromZ() const { return fog.fromZ(); }
+    void Row(__m128 y) {
         if (fog.fromW()) rhw.Row(y);
         if (factorPlane) factor.Row(y);
     }
-    // The factor at the quad's pixels x; z: their depth-buffer z (read for
-    // table fog from z); inverseQ: 1 / q (read when not UnitWeight).
+    // The merger's fog on r, g, b at the quad's pixels x; z: their
+    // depth-buffer z (read for table fog from z); inverseQ: 1 / q (read
+    // when not UnitWeight).
     template <bool UnitWeight>
-    __m128 Factor(const FillFog& fog, __m128 x, __m128 z, __m128 inverseQ) const {
+    void Apply(__m128 x, __m128 z, __m128 inverseQ, __m128& r, __m128& g, __m128& b) const {
+        fog.Blend(Factor<UnitWeight>(x, z, inverseQ), r, g, b);
+    }
+
+private:
+    template <bool UnitWeight>
+    __m128 Factor(__m128 x, __m128 z, __m128 inverseQ) const {
         if (fog.fromZ()) return fog.TableFactor(z);
         if (fog.fromW()) return fog.TableFactor(FillEyeW(rhw.At(x)));
         if (!factorPlane) return FillFog::VertexFactor(_mm_set1_ps(1.0f));

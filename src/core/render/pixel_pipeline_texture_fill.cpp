@@ -4,6 +4,7 @@
 #include "core/render/pixel_pipeline_fill_merge.h"
 
 #include <cstddef>
+#include <cstring>
 
 namespace soft9 {
 
@@ -154,12 +155,24 @@ template <unsigned C, bool Modulate>
     }
 }
 
-const AttributePlane* PerspectivePlane(const TriangleInterpolants& planes, unsigned component) {
-    for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
-        if (planes.perspectiveComponent[j] == component) return &planes.perspective[j];
+// The perspective planes of a triangle by component (slot * 4 + component):
+// one pass over the planes instead of a search per component read.
+class PerspectivePlanes {
+public:
+    explicit PerspectivePlanes(const TriangleInterpolants& planes) : planes_(planes) {
+        std::memset(at_, 0, sizeof at_);
+        for (unsigned j = 0; j < planes.perspectiveCount; ++j) at_[planes.perspectiveComponent[j]] = uint8_t(j + 1);
     }
-    return nullptr;
-}
+    // Null when the component is no perspective plane.
+    const AttributePlane* Find(unsigned component) const {
+        return at_[component] ? &planes_.perspective[at_[component] - 1] : nullptr;
+    }
+
+private:
+    const TriangleInterpolants& planes_;
+    uint8_t at_[kVaryingComponentCount];  // index + 1 into planes_.perspective; 0: none
+};
+static_assert(kVaryingComponentCount < 256, "PerspectivePlanes indexes fit a byte");
 
 // The diffuse planes a batch evaluates per quad (saturated into
 // FillRegisters::diffuse); absent when the stages do not read diffuse or it
@@ -177,12 +190,14 @@ struct FillPlanes {
 
 // Extras: the specular add or fog runs (false: neither, and the loop has
 // no branch for them).
+// Out of line: each form is its own routine (inlined together into one
+// caller they shared its registers, and the common form got slower).
 template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests, bool Extras>
-uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+[[gnu::noinline]] uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                                const MergePrimitive& primitive, FillCascade& cascade, FillRegisters& registers,
                                FillPlanes& fill, const RasterQuad* quads, unsigned count) {
     const bool counting = Tests && setup.occlusionSamples != nullptr;
-    const FillFog fog(setup.merger.fog);
+    const FillFogPlanes& fog = fill.fog;
     const bool fogOn = Extras && fog.on();
     const bool specularPlanes = Extras && fill.specular && fill.specularPlanes;
     const bool readsZ = (Tests && setup.merger.depthStencil.run != nullptr) || (fogOn && fog.fromZ());
@@ -216,13 +231,16 @@ uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleIn
                 if (specularPlanes) {
                     for (FillPlaneLanes& lanes : fill.specularLanes) lanes.Row(y);
                 }
-                if (fogOn) fill.fog.Row(fog, y);
+                if (fogOn) fill.fog.Row(y);
             }
         }
         const __m128 x = FillPixelX(quad.x, planes.originX);
         alignas(16) float depth[kQuadPixels];
-        const __m128 zx = readsZ ? z.At(x) : _mm_setzero_ps();
-        if (readsZ) _mm_store_ps(depth, zx);
+        __m128 zx = _mm_setzero_ps();
+        if (readsZ) {
+            zx = z.At(x);
+            _mm_store_ps(depth, zx);
+        }
         // InterpolatePerspective: q clamped to minimumWeight (MAXPS(q, min)),
         // then v * (1 / q).
         __m128 inverseQ = one;
@@ -266,7 +284,7 @@ uint64_t ShadeTextureQuadsWith(const PixelPipelineSetup& setup, const TriangleIn
                                     cg, cb);
                 }
             }
-            if (fogOn) fog.Blend(fill.fog.Factor<UnitWeight>(fog, x, zx, inverseQ), cr, cg, cb);
+            if (fogOn) fog.Apply<UnitWeight>(x, zx, inverseQ, cr, cg, cb);
         }
         // The merger's saturation of the color.
         const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests, AlphaOne>(
@@ -314,11 +332,12 @@ struct ColorPlanes {
     float constant[4] = {0.0f, 0.0f, 0.0f, 0.0f};
 };
 
-ColorPlanes FindColorPlanes(const TriangleInterpolants& planes, unsigned slot, unsigned componentCount) {
+ColorPlanes FindColorPlanes(const TriangleInterpolants& planes, const PerspectivePlanes& perspective, unsigned slot,
+                            unsigned componentCount) {
     ColorPlanes out;
     unsigned found = 0;
     for (unsigned c = 0; c < componentCount; ++c) {
-        out.lanes[c] = PerspectivePlane(planes, slot * 4 + c);
+        out.lanes[c] = perspective.Find(slot * 4 + c);
         if (out.lanes[c]) ++found;
     }
     if (found == componentCount) {
@@ -354,9 +373,10 @@ bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& s
     FillCascade cascade;
     if (!cascade.Resolve(setup, &registers)) return false;
 
+    const PerspectivePlanes perspective(planes);
     FillPlanes fill;
     if (cascade.readsDiffuse()) {
-        const ColorPlanes diffuse = FindColorPlanes(planes, kVaryingDiffuse, 4);
+        const ColorPlanes diffuse = FindColorPlanes(planes, perspective, kVaryingDiffuse, 4);
         if (!diffuse.usable) return false;
         fill.diffuse = diffuse.arePlanes;
         if (fill.diffuse) {
@@ -370,7 +390,7 @@ bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& s
         }
     }
     if (setup.specularEnable) {
-        const ColorPlanes specular = FindColorPlanes(planes, kVaryingSpecular, 3);
+        const ColorPlanes specular = FindColorPlanes(planes, perspective, kVaryingSpecular, 3);
         if (!specular.usable) return false;
         fill.specular = true;
         fill.specularPlanes = specular.arePlanes;
@@ -383,7 +403,7 @@ bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& s
         }
     }
     if (setup.merger.fog.kind != PixelFogKind::None &&
-        !fill.fog.Init(FillFog(setup.merger.fog), setup.merger.fog, setup.layout, planes))
+        !fill.fog.Init(setup.merger.fog, setup.layout, planes))
         return false;
     // The coordinates each sampled stage reads: u, v, and w for cube and
     // volume textures (SampleQuad does not read w of a 2-D texture).
@@ -395,7 +415,7 @@ bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& s
         stage.sampler = &sampling.sampler;
         stage.coordinateCount = sampling.texture.type == TextureType::Texture2D ? 2 : 3;
         for (unsigned c = 0; c < stage.coordinateCount; ++c) {
-            const AttributePlane* plane = PerspectivePlane(planes, slot * 4 + c);
+            const AttributePlane* plane = perspective.Find(slot * 4 + c);
             if (!plane) return false;
             stage.coordinate[c] = FillPlaneLanes(*plane);
         }
