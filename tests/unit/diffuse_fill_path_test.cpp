@@ -326,9 +326,12 @@ std::vector<FogCase> FogCases() {
     };
 }
 
-// Diffuse, specular and fog planes; rhw crosses 0 in the rhwThroughZero
-// form (w = 1 / rhw, 0 where rhw is 0).
-TriangleInterpolants SpecularFogPlanes(bool unitWeight, bool factorVarying, bool rhwThroughZero) {
+// Diffuse, specular and fog planes; rhw is 0 everywhere in the
+// rhwThroughZero form (w = 1 / rhw, 0 where rhw is 0). slotOrder: the
+// planes in SetupTriangleInterpolants' order (diffuse x, y, z, w, then
+// specular), else interleaved (the path's search for them).
+TriangleInterpolants SpecularFogPlanes(bool unitWeight, bool factorVarying, bool rhwThroughZero,
+                                       bool slotOrder = false) {
     TriangleInterpolants planes{};
     planes.originX = 3;
     planes.originY = 5;
@@ -344,11 +347,13 @@ TriangleInterpolants SpecularFogPlanes(bool unitWeight, bool factorVarying, bool
         {0.3f, 0.05f, -0.02f}, {0.8f, 0.04f, 0.01f}, {-0.2f, 0.06f, 0.03f}, {0.5f, 0.0f, 0.0f}};
     const AttributePlane fog[4] = {{0.9f, -0.08f, 0.03f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
     for (unsigned c = 0; c < 4; ++c) {
-        planes.perspective[planes.perspectiveCount] = specular[c];
-        planes.perspectiveComponent[planes.perspectiveCount++] = uint8_t(kVaryingSpecular * 4 + c);
-        planes.perspective[planes.perspectiveCount] = diffuse[c];
-        planes.perspectiveComponent[planes.perspectiveCount++] = uint8_t(kVaryingDiffuse * 4 + c);
+        const unsigned at = slotOrder ? c + 4 : 2 * c;
+        planes.perspective[at] = specular[c];
+        planes.perspectiveComponent[at] = uint8_t(kVaryingSpecular * 4 + c);
+        planes.perspective[slotOrder ? c : at + 1] = diffuse[c];
+        planes.perspectiveComponent[slotOrder ? c : at + 1] = uint8_t(kVaryingDiffuse * 4 + c);
     }
+    planes.perspectiveCount = 8;
     if (factorVarying) {
         for (unsigned c = 0; c < 4; ++c) {
             planes.perspective[planes.perspectiveCount] = fog[c];
@@ -393,16 +398,18 @@ void DrawGeneral(Scene& scene, const TriangleInterpolants& planes, const std::ve
 TEST(DiffuseFillPath, SpecularAndFogMatchInterpolatedGeneralPath) {
     const std::vector<RasterQuad> raster = AllQuads();
     for (const FogCase& fog : FogCases()) {
-        for (unsigned form = 0; form < 8; ++form) {
+        for (unsigned form = 0; form < 16; ++form) {
             const bool unitWeight = form & 1, specular = (form >> 1) & 1, rhwThroughZero = (form >> 2) & 1;
-            const TriangleInterpolants planes = SpecularFogPlanes(unitWeight, fog.factorVarying, rhwThroughZero);
+            const bool slotOrder = (form >> 3) & 1;
+            const TriangleInterpolants planes =
+                SpecularFogPlanes(unitWeight, fog.factorVarying, rhwThroughZero, slotOrder);
             for (const Variant& v : kVariants) {
                 Scene fused(v.format, v.blend, v.depthTest), general(v.format, v.blend, v.depthTest);
                 SetSpecularAndFog(fused, specular, fog);
                 SetSpecularAndFog(general, specular, fog);
                 // Half the forms count for an occlusion query (the loop's
                 // test branch without a depth test).
-                const bool counting = form < 4;
+                const bool counting = (form & 4) == 0;
                 std::atomic<uint64_t> fusedCount{0}, generalCount{0};
                 if (counting) {
                     fused.setup.occlusionSamples = &fusedCount;

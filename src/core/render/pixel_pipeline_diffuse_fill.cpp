@@ -2,6 +2,8 @@
 
 #include "core/raster/argb_quad_simd.h"
 
+#include <cstring>
+
 namespace soft9 {
 
 #if defined(__SSE2__)
@@ -181,6 +183,22 @@ uint64_t ShadeRasterQuadsWeighted(const PixelPipelineSetup& setup, const Triangl
                                                                 count);
 }
 
+// SetupTriangleInterpolants writes the planes of the active slots in
+// increasing slot order, components x, y, z, w: diffuse (slot 0) first,
+// specular next when it is active and interpolated. When planes first..
+// first + 3 are slot's four components in order, points `out` at them (one
+// 4-byte compare instead of a search per batch, which is one quad for small
+// triangles).
+bool InSlotOrder(const TriangleInterpolants& planes, unsigned slot, unsigned first, const AttributePlane** out) {
+    if (planes.perspectiveCount < first + 4) return false;
+    uint32_t components;
+    std::memcpy(&components, planes.perspectiveComponent + first, 4);
+    const uint32_t c0 = slot * 4;
+    if (components != (c0 | (c0 + 1) << 8 | (c0 + 2) << 16 | (c0 + 3) << 24)) return false;
+    for (unsigned c = 0; c < 4; ++c) out[c] = &planes.perspective[first + c];
+    return true;
+}
+
 }  // namespace
 
 uint64_t ShadeDiffuseFillQuads(DiffuseFillPath path, const PixelPipelineSetup& setup,
@@ -209,10 +227,13 @@ bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup&
     // on this path.
     const AttributePlane* diffuse[4] = {nullptr, nullptr, nullptr, nullptr};
     const AttributePlane* specular[4] = {nullptr, nullptr, nullptr, nullptr};
-    for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
-        const unsigned component = planes.perspectiveComponent[j];
-        if (component / 4 == kVaryingDiffuse) diffuse[component % 4] = &planes.perspective[j];
-        if (component / 4 == kVaryingSpecular) specular[component % 4] = &planes.perspective[j];
+    if (!InSlotOrder(planes, kVaryingDiffuse, 0, diffuse) ||
+        (setup.specularEnable && !InSlotOrder(planes, kVaryingSpecular, 4, specular))) {
+        for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
+            const unsigned component = planes.perspectiveComponent[j];
+            if (component / 4 == kVaryingDiffuse) diffuse[component % 4] = &planes.perspective[j];
+            if (component / 4 == kVaryingSpecular) specular[component % 4] = &planes.perspective[j];
+        }
     }
     for (const AttributePlane* plane : diffuse) {
         if (!plane) return false;
