@@ -12,8 +12,11 @@
 // operation is SELECTARG1/2 or MODULATE of unmodified arguments whose
 // sources are DIFFUSE, CURRENT, the stage's own sampled TEXTURE or a
 // constant (TFACTOR, CONSTANT), no stage is a bump stage, writes TEMP or is
-// PREMODULATE, no coordinates are projected, SPECULARENABLE is off, and the
-// merger allows the fused merge (FillMergePathOf).
+// PREMODULATE, no coordinates are projected, and the merger allows the
+// fused merge (FillMergePathOf; fog included). ChooseFillPath decides it
+// once per draw. SPECULARENABLE adds the specular color after the cascade
+// (AddSpecularColor's clamp), then the merger's fog runs, as in the general
+// path.
 //
 // The result is the general path's, bit for bit: every value is computed
 // with the same IEEE operations in the same order (the plane evaluation of
@@ -36,8 +39,9 @@ bool TextureFillApplies(const PixelPipelineSetup& setup);
 
 // ShadeTriangleQuads for a setup where TextureFillApplies: false, with
 // nothing drawn, when the planes do not carry what the stages read (a
-// texture coordinate component that is no plane, a diffuse color neither
-// all planes nor all constant). *passed: the pixels that passed every test.
+// texture coordinate component that is no plane, a diffuse or specular
+// color neither all planes nor all constant, vertex fog's factor a varying
+// with no plane). *passed: the pixels that passed every test.
 // `path` is FillMergePathOf(setup.merger), which the caller has at hand.
 bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& setup,
                                  const TriangleInterpolants& planes, const MergePrimitive& primitive,
