@@ -177,13 +177,13 @@ struct FillFogPlanes {
     // depth-buffer z (read for table fog from z); inverseQ: 1 / q (read
     // when not UnitWeight).
     template <bool UnitWeight>
-    void Apply(__m128 x, __m128 z, __m128 inverseQ, __m128& r, __m128& g, __m128& b) const {
+    [[gnu::always_inline]] void Apply(__m128 x, __m128 z, __m128 inverseQ, __m128& r, __m128& g, __m128& b) const {
         fog.Blend(Factor<UnitWeight>(x, z, inverseQ), r, g, b);
     }
 
 private:
     template <bool UnitWeight>
-    __m128 Factor(__m128 x, __m128 z, __m128 inverseQ) const {
+    [[gnu::always_inline]] __m128 Factor(__m128 x, __m128 z, __m128 inverseQ) const {
         if (fog.fromZ()) return fog.TableFactor(z);
         if (fog.fromW()) return fog.TableFactor(FillEyeW(rhw.At(x)));
         if (!factorPlane) return FillFog::VertexFactor(_mm_set1_ps(1.0f));
