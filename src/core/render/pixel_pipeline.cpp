@@ -245,6 +245,33 @@ void ShadeQuadsGeneral(const PixelPipelineSetup& setup, const MergePrimitive& pr
     });
 }
 
+namespace {
+
+// ShadeTriangleQuads on the general path: InterpolateQuads, then ShadeQuads.
+// Out of line, so that the fused paths' calls do not set up (and probe)
+// this routine's stack of QuadInterpolants.
+[[gnu::noinline]] void ShadeTriangleQuadsInterpolated(const PixelPipelineSetup& setup,
+                                                      const TriangleInterpolants& planes,
+                                                      const MergePrimitive& primitive, const RasterQuad* quads,
+                                                      unsigned count) {
+    QuadInterpolants interpolated[kRasterQuadBatch];
+    int32_t xs[kRasterQuadBatch], ys[kRasterQuadBatch];
+    uint32_t coverage[kRasterQuadBatch];
+    for (unsigned first = 0; first < count; first += kRasterQuadBatch) {
+        const unsigned n = std::min(kRasterQuadBatch, count - first);
+        for (unsigned i = 0; i < n; ++i) {
+            const RasterQuad& quad = quads[first + i];
+            xs[i] = quad.x;
+            ys[i] = quad.y;
+            coverage[i] = quad.coverage;
+        }
+        InterpolateQuads(planes, xs, ys, n, interpolated);
+        ShadeQuads(setup, primitive, interpolated, xs, ys, coverage, n);
+    }
+}
+
+}  // namespace
+
 void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                         const MergePrimitive& primitive, const RasterQuad* quads, unsigned count) {
     // The fused path chosen for the draw (ChooseFillPath); it declines a
@@ -260,20 +287,7 @@ void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpola
             return;
         }
     }
-    QuadInterpolants interpolated[kRasterQuadBatch];
-    int32_t xs[kRasterQuadBatch], ys[kRasterQuadBatch];
-    uint32_t coverage[kRasterQuadBatch];
-    for (unsigned first = 0; first < count; first += kRasterQuadBatch) {
-        const unsigned n = std::min(kRasterQuadBatch, count - first);
-        for (unsigned i = 0; i < n; ++i) {
-            const RasterQuad& quad = quads[first + i];
-            xs[i] = quad.x;
-            ys[i] = quad.y;
-            coverage[i] = quad.coverage;
-        }
-        InterpolateQuads(planes, xs, ys, n, interpolated);
-        ShadeQuads(setup, primitive, interpolated, xs, ys, coverage, n);
-    }
+    ShadeTriangleQuadsInterpolated(setup, planes, primitive, quads, count);
 }
 
 void ShadeQuadsCoverageAlpha(const PixelPipelineSetup& setup, const MergePrimitive& primitive,
