@@ -36,19 +36,6 @@ EdgeFunction MakeEdge(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
     edge.originY = ay;
     const bool topOrLeft = edge.a > 0 || (edge.a == 0 && edge.b > 0);
     edge.bias = topOrLeft ? 0 : 1;
-    // One row down, E grows by b * 256. A left edge (a > 0) bounds x from
-    // below by ceil(-R / D) = floor((D - 1 - R) / D), where R is E - bias at
-    // x = 0 and D = a * 256, so its M falls by b * 256 per row; a right edge
-    // bounds x from above by floor(R / D) with D = -a * 256, so its M grows.
-    edge.divisor = (edge.a > 0 ? edge.a : -edge.a) * kSubPixelScale;
-    if (edge.divisor != 0) {
-        const int64_t step = (edge.a > 0 ? -edge.b : edge.b) * kSubPixelScale;
-        const FloorQuotient division = FloorDivideExactly(step, edge.divisor);
-        edge.stepQuotient = division.quotient;
-        edge.stepRemainder = division.remainder;
-    } else {
-        edge.stepQuotient = edge.stepRemainder = 0;  // horizontal: not walked
-    }
     return edge;
 }
 

@@ -59,13 +59,10 @@ struct EdgeFunction {
     int64_t a, b;
     int64_t originX, originY;
     int64_t bias;
-    // For walking the edge down the rows (rasterize_triangle.h): the bound it
-    // puts on a row's covered x is floor(M / divisor) for a number M that
-    // changes by stepQuotient * divisor + stepRemainder from one row to the
-    // next (0 <= stepRemainder < divisor). divisor = |a| * 256; 0 for a
-    // horizontal edge, which bounds rows, not columns (`bounds` applies it).
-    int64_t divisor;
-    int64_t stepQuotient, stepRemainder;
+    // What walking the edge down the rows needs (its divisor |a| * 256 and
+    // its step per row) is worked out by TriangleRowWalker
+    // (rasterize_triangle.h) from a and b: only triangles that take the span
+    // path pay for its division, not every triangle set up.
 };
 
 struct TriangleEdges {
