@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -65,6 +66,7 @@ private:
 
 bool UsableRhw(float rhw) { return std::isfinite(rhw) && rhw > 0.0f; }
 
+#if !defined(__SSE2__)
 float Component(const Vec4& v, unsigned component) {
     switch (component) {
         case 0: return v.x;
@@ -73,12 +75,28 @@ float Component(const Vec4& v, unsigned component) {
         default: return v.w;
     }
 }
+#endif
 
 }  // namespace
 
-void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v0, const ScreenVertex& v1,
-                               const ScreenVertex& v2, const ScreenVertex& provoking, const InterpolantLayout& layout,
-                               TriangleInterpolants* out) {
+void PrepareInterpolantTables(const InterpolantLayout& layout, TriangleInterpolants* out) {
+    out->perspectiveCount = 0;
+    out->constantCount = 0;
+    // The active slots in increasing order, one set bit at a time, each
+    // slot's four components together.
+    for (uint32_t slots = layout.activeVaryings & ((1u << kVaryingCount) - 1); slots != 0; slots &= slots - 1) {
+        const unsigned slot = static_cast<unsigned>(__builtin_ctz(slots));
+        const bool flat = (layout.flatVaryings >> slot & 1u) != 0;
+        uint8_t* components = flat ? out->constantComponent + out->constantCount
+                                   : out->perspectiveComponent + out->perspectiveCount;
+        for (unsigned component = 0; component < 4; ++component)
+            components[component] = static_cast<uint8_t>(slot * 4 + component);
+        (flat ? out->constantCount : out->perspectiveCount) += 4;
+    }
+}
+
+void SetupTrianglePlanes(const TriangleEdges& edges, const ScreenVertex& v0, const ScreenVertex& v1,
+                         const ScreenVertex& v2, const ScreenVertex& provoking, TriangleInterpolants* out) {
     // The pixel nearest the first vertex: plane values there stay close to
     // the vertex values, which keeps float evaluation accurate.
     // floor((x + 128) / 256) as an arithmetic shift (FloorDivide's value
@@ -108,44 +126,57 @@ void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v
     out->unitWeight = out->weight.atOrigin == 1.0f && out->weight.ddx == 0.0f && out->weight.ddy == 0.0f &&
                       out->minimumWeight < 1.0f;
 
-    out->perspectiveCount = 0;
-    out->constantCount = 0;
-    // The active slots in increasing order, one set bit at a time.
-    for (uint32_t slots = layout.activeVaryings & ((1u << kVaryingCount) - 1); slots != 0; slots &= slots - 1) {
-        const unsigned slot = static_cast<unsigned>(__builtin_ctz(slots));
-        if ((layout.flatVaryings >> slot & 1u) != 0) {
-            for (unsigned component = 0; component < 4; ++component) {
-                out->constant[out->constantCount] = Component(provoking.varyings[slot], component);
-                out->constantComponent[out->constantCount++] = static_cast<uint8_t>(slot * 4 + component);
-            }
-            continue;
-        }
+    // The slots of PrepareInterpolantTables: four components each, the
+    // first naming the slot.
+    const unsigned perspectiveSlots = out->perspectiveCount / 4;
 #if defined(__SSE2__)
-        // Components (x, y), then (z, w), two planes at a time; the values
-        // are v * q in double, as in the scalar form below.
-        const float* c0 = &v0.varyings[slot].x;
-        const float* c1 = &v1.varyings[slot].x;
-        const float* c2 = &v2.varyings[slot].x;
-        for (unsigned component = 0; component < 4; component += 2) {
-            const __m128d a0 = _mm_mul_pd(_mm_set_pd(c0[component + 1], c0[component]), _mm_set1_pd(q[0]));
-            const __m128d a1 = _mm_mul_pd(_mm_set_pd(c1[component + 1], c1[component]), _mm_set1_pd(q[1]));
-            const __m128d a2 = _mm_mul_pd(_mm_set_pd(c2[component + 1], c2[component]), _mm_set1_pd(q[2]));
-            const unsigned at = out->perspectiveCount;
-            solver.SolvePair(a0, a1, a2, &out->perspective[at], &out->perspective[at + 1]);
-            out->perspectiveComponent[at] = static_cast<uint8_t>(slot * 4 + component);
-            out->perspectiveComponent[at + 1] = static_cast<uint8_t>(slot * 4 + component + 1);
-            out->perspectiveCount = at + 2;
+    // Components (x, y), then (z, w), two planes at a time; the values are
+    // v * q in double, as in the scalar form below. All three q equal to 1
+    // (equal rhw, the usual 3D draw, or unusable ones) leave v * q = v bit
+    // for bit (a float converted to double times 1.0), so the products are
+    // skipped.
+    const bool unitQ = q[0] == 1.0 && q[1] == 1.0 && q[2] == 1.0;
+    const __m128d q0 = _mm_set1_pd(q[0]), q1 = _mm_set1_pd(q[1]), q2 = _mm_set1_pd(q[2]);
+    for (unsigned k = 0; k < perspectiveSlots; ++k) {
+        const unsigned slot = out->perspectiveComponent[4 * k] >> 2;
+        const __m128 c0 = _mm_loadu_ps(&v0.varyings[slot].x), c1 = _mm_loadu_ps(&v1.varyings[slot].x),
+                     c2 = _mm_loadu_ps(&v2.varyings[slot].x);
+        __m128d a0[2] = {_mm_cvtps_pd(c0), _mm_cvtps_pd(_mm_movehl_ps(c0, c0))};
+        __m128d a1[2] = {_mm_cvtps_pd(c1), _mm_cvtps_pd(_mm_movehl_ps(c1, c1))};
+        __m128d a2[2] = {_mm_cvtps_pd(c2), _mm_cvtps_pd(_mm_movehl_ps(c2, c2))};
+        if (!unitQ) {
+            for (unsigned half = 0; half < 2; ++half) {
+                a0[half] = _mm_mul_pd(a0[half], q0);
+                a1[half] = _mm_mul_pd(a1[half], q1);
+                a2[half] = _mm_mul_pd(a2[half], q2);
+            }
         }
+        AttributePlane* planes = &out->perspective[4 * k];
+        solver.SolvePair(a0[0], a1[0], a2[0], &planes[0], &planes[1]);
+        solver.SolvePair(a0[1], a1[1], a2[1], &planes[2], &planes[3]);
+    }
 #else
+    for (unsigned k = 0; k < perspectiveSlots; ++k) {
+        const unsigned slot = out->perspectiveComponent[4 * k] >> 2;
         for (unsigned component = 0; component < 4; ++component) {
-            out->perspective[out->perspectiveCount] =
+            out->perspective[4 * k + component] =
                 solver.Solve(Component(v0.varyings[slot], component) * q[0],
                              Component(v1.varyings[slot], component) * q[1],
                              Component(v2.varyings[slot], component) * q[2]);
-            out->perspectiveComponent[out->perspectiveCount++] = static_cast<uint8_t>(slot * 4 + component);
         }
-#endif
     }
+#endif
+    for (unsigned j = 0; j < out->constantCount; j += 4) {
+        const unsigned slot = out->constantComponent[j] >> 2;
+        std::memcpy(&out->constant[j], &provoking.varyings[slot].x, 4 * sizeof(float));
+    }
+}
+
+void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v0, const ScreenVertex& v1,
+                               const ScreenVertex& v2, const ScreenVertex& provoking, const InterpolantLayout& layout,
+                               TriangleInterpolants* out) {
+    PrepareInterpolantTables(layout, out);
+    SetupTrianglePlanes(edges, v0, v1, v2, provoking, out);
 }
 
 namespace {

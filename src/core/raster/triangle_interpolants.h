@@ -90,6 +90,17 @@ void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v
                                const ScreenVertex& v2, const ScreenVertex& provoking, const InterpolantLayout& layout,
                                TriangleInterpolants* out);
 
+// SetupTriangleInterpolants in two parts, for a renderer that sets up many
+// triangles of one draw into the same TriangleInterpolants: the counts and
+// component tables depend on the layout only (PrepareInterpolantTables, once
+// per draw or tile), the planes and constants on the triangle
+// (SetupTrianglePlanes, per triangle, into an `out` whose tables
+// PrepareInterpolantTables set). Together they give what
+// SetupTriangleInterpolants gives.
+void PrepareInterpolantTables(const InterpolantLayout& layout, TriangleInterpolants* out);
+void SetupTrianglePlanes(const TriangleEdges& edges, const ScreenVertex& v0, const ScreenVertex& v1,
+                         const ScreenVertex& v2, const ScreenVertex& provoking, TriangleInterpolants* out);
+
 // The attributes at the pixel centres of the quad whose top-left pixel is
 // (quadX, quadY).
 void InterpolateQuad(const TriangleInterpolants& planes, int32_t quadX, int32_t quadY, QuadInterpolants* out);

@@ -244,7 +244,15 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
     }
 }
 
-// The planes and merge values of a set-up triangle.
+// The parts of TriangleShading that are the same for every triangle of
+// the draw, once per tile.
+void PrepareShading(const TriangleDrawContext& context, TriangleShading* out) {
+    PrepareInterpolantTables(context.setup.layout, &out->interpolants);
+    out->interpolants.readsRhw = context.readsRhw;
+}
+
+// The planes and merge values of a set-up triangle, into a TriangleShading
+// that PrepareShading prepared.
 void SetUpShading(const TriangleDrawContext& context, const TriangleSlice& slice, const SetUpTriangle& triangle,
                   TriangleShading* out) {
     const PixelPipelineSetup& setup = context.setup;
@@ -257,9 +265,8 @@ void SetUpShading(const TriangleDrawContext& context, const TriangleSlice& slice
         ApplyCylindricalWrap(setup.wrap, wrapped, 3);
         for (unsigned i = 0; i < 3; ++i) corners[i] = &wrapped[i];
     }
-    SetupTriangleInterpolants(triangle.edges, *corners[0], *corners[1], *corners[2], slice.Vertex(p.provoking),
-                              setup.layout, &out->interpolants);
-    out->interpolants.readsRhw = context.readsRhw;
+    SetupTrianglePlanes(triangle.edges, *corners[0], *corners[1], *corners[2], slice.Vertex(p.provoking),
+                        &out->interpolants);
     const float slope = std::max(std::fabs(out->interpolants.z.ddx), std::fabs(out->interpolants.z.ddy));
     out->merge.depthOffset = DepthBiasOffset(setup.merger.depthStencil, slope);
     out->merge.counterClockwise = !triangle.edges.clockwise;
@@ -325,6 +332,7 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
         const unsigned tile = scratch.busy[index];
         const RasterRect rect = context.grid.Rect(tile);
         TriangleShading shading;
+        PrepareShading(context, &shading);
         for (unsigned k = 0; k < count; ++k) {
             const BinnedPiece& piece = scratch.pieces[k];
             const auto bin = std::lower_bound(piece.bins.begin(), piece.bins.end(), tile,
