@@ -8,6 +8,13 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__SSE2__) && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define SOFT9_PLANES_AVX 1
+#include <immintrin.h>
+#include <atomic>
+#else
+#define SOFT9_PLANES_AVX 0
+#endif
 
 namespace soft9 {
 namespace {
@@ -60,9 +67,51 @@ public:
     }
 #endif
 
+#if SOFT9_PLANES_AVX
+    // Four planes at once, one per lane, with Solve's operations in Solve's
+    // order (AVX's double lanes are IEEE operations lane by lane, and no
+    // FMA is enabled, so nothing is fused): each lane's doubles and its
+    // rounding to float are Solve's. Stores the four planes, 48 bytes, at
+    // `out`; with Planes = 3 only the first three (36 bytes).
+    template <unsigned Planes = 4>
+    __attribute__((target("avx"), always_inline)) inline void SolveFour(__m256d a0, __m256d a1, __m256d a2,
+                                                                           AttributePlane* out) const {
+        const __m256d da1 = _mm256_sub_pd(a1, a0), da2 = _mm256_sub_pd(a2, a0);
+        const __m256d inverse = _mm256_set1_pd(inverseDeterminant_);
+        const __m256d ddx = _mm256_mul_pd(
+            _mm256_sub_pd(_mm256_mul_pd(da1, _mm256_set1_pd(dy2_)), _mm256_mul_pd(da2, _mm256_set1_pd(dy1_))), inverse);
+        const __m256d ddy = _mm256_mul_pd(
+            _mm256_sub_pd(_mm256_mul_pd(da2, _mm256_set1_pd(dx1_)), _mm256_mul_pd(da1, _mm256_set1_pd(dx2_))), inverse);
+        const __m256d atOrigin = _mm256_add_pd(_mm256_add_pd(a0, _mm256_mul_pd(ddx, _mm256_set1_pd(originOffsetX_))),
+                                               _mm256_mul_pd(ddy, _mm256_set1_pd(originOffsetY_)));
+        const __m128 at = _mm256_cvtpd_ps(atOrigin), gx = _mm256_cvtpd_ps(ddx), gy = _mm256_cvtpd_ps(ddy);
+        // (at, gx, gy) per plane, plane after plane: 12 floats from the
+        // three vectors of four.
+        const __m128 low = _mm_unpacklo_ps(at, gx);   // at0 gx0 at1 gx1
+        const __m128 high = _mm_unpackhi_ps(at, gx);  // at2 gx2 at3 gx3
+        const __m128 first = _mm_shuffle_ps(low, _mm_shuffle_ps(gy, at, _MM_SHUFFLE(1, 1, 0, 0)),
+                                            _MM_SHUFFLE(2, 0, 1, 0));  // at0 gx0 gy0 at1
+        const __m128 second = _mm_shuffle_ps(_mm_shuffle_ps(gx, gy, _MM_SHUFFLE(1, 1, 1, 1)), high,
+                                             _MM_SHUFFLE(1, 0, 2, 0));  // gx1 gy1 at2 gx2
+        float* floats = &out->atOrigin;
+        _mm_storeu_ps(floats, first);
+        _mm_storeu_ps(floats + 4, second);
+        if constexpr (Planes == 4) {
+            const __m128 third = _mm_shuffle_ps(_mm_shuffle_ps(gy, high, _MM_SHUFFLE(2, 2, 2, 2)),
+                                                _mm_shuffle_ps(high, gy, _MM_SHUFFLE(3, 3, 3, 3)),
+                                                _MM_SHUFFLE(2, 0, 2, 0));  // gy2 at3 gx3 gy3
+            _mm_storeu_ps(floats + 8, third);
+        } else {
+            static_assert(Planes == 3, "three or four planes");
+            _mm_store_ss(floats + 8, _mm_movehl_ps(gy, gy));  // gy2
+        }
+    }
+#endif
+
 private:
     double dx1_, dy1_, dx2_, dy2_, inverseDeterminant_, originOffsetX_, originOffsetY_;
 };
+static_assert(sizeof(AttributePlane) == 3 * sizeof(float), "planes are three packed floats");
 
 bool UsableRhw(float rhw) { return std::isfinite(rhw) && rhw > 0.0f; }
 
@@ -95,8 +144,104 @@ void PrepareInterpolantTables(const InterpolantLayout& layout, TriangleInterpola
     }
 }
 
+namespace {
+
+// The perspective weights of SetupTrianglePlanes. The rhw are positive and
+// finite, the q in (0, 1] (or +0 where a quotient underflows), 1 otherwise:
+// no NaN and no -0, where a plain comparison picks what fmax and fmin pick
+// (without their calls).
+inline void PerspectiveWeights(const ScreenVertex& v0, const ScreenVertex& v1, const ScreenVertex& v2, double* q) {
+    q[0] = q[1] = q[2] = 1.0;
+    if (UsableRhw(v0.rhw) && UsableRhw(v1.rhw) && UsableRhw(v2.rhw)) {
+        const double largest = std::max(std::max<double>(v0.rhw, v1.rhw), double(v2.rhw));
+        q[0] = v0.rhw / largest;
+        q[1] = v1.rhw / largest;
+        q[2] = v2.rhw / largest;
+    }
+}
+
+inline void FinishWeight(const double* q, TriangleInterpolants* out) {
+    out->minimumWeight = static_cast<float>(0.5 * std::min(std::min(q[0], q[1]), q[2]));
+    out->unitWeight = out->weight.atOrigin == 1.0f && out->weight.ddx == 0.0f && out->weight.ddy == 0.0f &&
+                      out->minimumWeight < 1.0f;
+}
+
+inline void CopyConstants(const ScreenVertex& provoking, TriangleInterpolants* out) {
+    for (unsigned j = 0; j < out->constantCount; j += 4) {
+        const unsigned slot = out->constantComponent[j] >> 2;
+        std::memcpy(&out->constant[j], &provoking.varyings[slot].x, 4 * sizeof(float));
+    }
+}
+
+#if SOFT9_PLANES_AVX
+bool CpuHasAvx() {
+    __builtin_cpu_init();  // this may run before libgcc's own constructor
+    return __builtin_cpu_supports("avx") != 0;
+}
+
+// Whether SetupTrianglePlanes takes its AVX form (UseTrianglePlanesAvx).
+std::atomic<bool> g_planesAvx{CpuHasAvx()};
+
+// SetupTrianglePlanes with four planes per solve: z, rhw and q together,
+// then each slot's four components. The same values as the SSE2 form (each
+// lane's operations are Solve's, in its order), in half the solves.
+__attribute__((target("avx"))) void SetupTrianglePlanesAvx(const TriangleEdges& edges, const ScreenVertex& v0,
+                                                          const ScreenVertex& v1, const ScreenVertex& v2,
+                                                          const ScreenVertex& provoking, TriangleInterpolants* out) {
+    out->originX = static_cast<int32_t>((edges.x[0] + kSubPixelScale / 2) >> kSubPixelBits);
+    out->originY = static_cast<int32_t>((edges.y[0] + kSubPixelScale / 2) >> kSubPixelBits);
+    const PlaneSolver solver(edges, out->originX, out->originY);
+    double q[3];
+    PerspectiveWeights(v0, v1, v2, q);
+    // z, rhw and weight lie one after another (z's three floats, rhw's,
+    // weight's): lanes (z, rhw, q, q again, unused; not 0, whose
+    // zero-extending VMOVQ valgrind 3.19 cannot run).
+    static_assert(offsetof(TriangleInterpolants, rhw) == offsetof(TriangleInterpolants, z) + sizeof(AttributePlane) &&
+                      offsetof(TriangleInterpolants, weight) ==
+                          offsetof(TriangleInterpolants, rhw) + sizeof(AttributePlane),
+                  "z, rhw and weight adjacent");
+    solver.SolveFour<3>(_mm256_setr_pd(v0.z, v0.rhw, q[0], q[0]), _mm256_setr_pd(v1.z, v1.rhw, q[1], q[1]),
+                        _mm256_setr_pd(v2.z, v2.rhw, q[2], q[2]), &out->z);
+    FinishWeight(q, out);
+    const unsigned perspectiveSlots = out->perspectiveCount / 4;
+    const bool unitQ = q[0] == 1.0 && q[1] == 1.0 && q[2] == 1.0;  // v * 1.0 is v: no products
+    const __m256d q0 = _mm256_set1_pd(q[0]), q1 = _mm256_set1_pd(q[1]), q2 = _mm256_set1_pd(q[2]);
+    for (unsigned k = 0; k < perspectiveSlots; ++k) {
+        const unsigned slot = out->perspectiveComponent[4 * k] >> 2;
+        __m256d a0 = _mm256_cvtps_pd(_mm_loadu_ps(&v0.varyings[slot].x));
+        __m256d a1 = _mm256_cvtps_pd(_mm_loadu_ps(&v1.varyings[slot].x));
+        __m256d a2 = _mm256_cvtps_pd(_mm_loadu_ps(&v2.varyings[slot].x));
+        if (!unitQ) {
+            a0 = _mm256_mul_pd(a0, q0);
+            a1 = _mm256_mul_pd(a1, q1);
+            a2 = _mm256_mul_pd(a2, q2);
+        }
+        solver.SolveFour(a0, a1, a2, &out->perspective[4 * k]);
+    }
+    CopyConstants(provoking, out);
+}
+#endif
+
+}  // namespace
+
+bool UseTrianglePlanesAvx(bool enable) {
+#if SOFT9_PLANES_AVX
+    g_planesAvx.store(enable && CpuHasAvx(), std::memory_order_relaxed);
+    return g_planesAvx.load(std::memory_order_relaxed);
+#else
+    (void)enable;
+    return false;
+#endif
+}
+
 void SetupTrianglePlanes(const TriangleEdges& edges, const ScreenVertex& v0, const ScreenVertex& v1,
                          const ScreenVertex& v2, const ScreenVertex& provoking, TriangleInterpolants* out) {
+#if SOFT9_PLANES_AVX
+    if (g_planesAvx.load(std::memory_order_relaxed)) {
+        SetupTrianglePlanesAvx(edges, v0, v1, v2, provoking, out);
+        return;
+    }
+#endif
     // The pixel nearest the first vertex: plane values there stay close to
     // the vertex values, which keeps float evaluation accurate.
     // floor((x + 128) / 256) as an arithmetic shift (FloorDivide's value
@@ -111,20 +256,10 @@ void SetupTrianglePlanes(const TriangleEdges& edges, const ScreenVertex& v0, con
     out->rhw = solver.Solve(v0.rhw, v1.rhw, v2.rhw);
 #endif
 
-    // The rhw are positive and finite, the q in (0, 1] (or +0 where a
-    // quotient underflows), 1 otherwise: no NaN and no -0, where a plain
-    // comparison picks what fmax and fmin pick (without their calls).
-    double q[3] = {1.0, 1.0, 1.0};
-    if (UsableRhw(v0.rhw) && UsableRhw(v1.rhw) && UsableRhw(v2.rhw)) {
-        const double largest = std::max(std::max<double>(v0.rhw, v1.rhw), double(v2.rhw));
-        q[0] = v0.rhw / largest;
-        q[1] = v1.rhw / largest;
-        q[2] = v2.rhw / largest;
-    }
+    double q[3];
+    PerspectiveWeights(v0, v1, v2, q);
     out->weight = solver.Solve(q[0], q[1], q[2]);
-    out->minimumWeight = static_cast<float>(0.5 * std::min(std::min(q[0], q[1]), q[2]));
-    out->unitWeight = out->weight.atOrigin == 1.0f && out->weight.ddx == 0.0f && out->weight.ddy == 0.0f &&
-                      out->minimumWeight < 1.0f;
+    FinishWeight(q, out);
 
     // The slots of PrepareInterpolantTables: four components each, the
     // first naming the slot.
@@ -166,10 +301,7 @@ void SetupTrianglePlanes(const TriangleEdges& edges, const ScreenVertex& v0, con
         }
     }
 #endif
-    for (unsigned j = 0; j < out->constantCount; j += 4) {
-        const unsigned slot = out->constantComponent[j] >> 2;
-        std::memcpy(&out->constant[j], &provoking.varyings[slot].x, 4 * sizeof(float));
-    }
+    CopyConstants(provoking, out);
 }
 
 void SetupTriangleInterpolants(const TriangleEdges& edges, const ScreenVertex& v0, const ScreenVertex& v1,

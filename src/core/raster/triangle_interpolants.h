@@ -101,6 +101,11 @@ void PrepareInterpolantTables(const InterpolantLayout& layout, TriangleInterpola
 void SetupTrianglePlanes(const TriangleEdges& edges, const ScreenVertex& v0, const ScreenVertex& v1,
                          const ScreenVertex& v2, const ScreenVertex& provoking, TriangleInterpolants* out);
 
+// Whether SetupTrianglePlanes may take its AVX form (four planes per solve)
+// where the CPU has AVX; on by default. Both forms give the same bits; this
+// is for tests that compare them. Returns whether the AVX form is now used.
+bool UseTrianglePlanesAvx(bool enable);
+
 // The attributes at the pixel centres of the quad whose top-left pixel is
 // (quadX, quadY).
 void InterpolateQuad(const TriangleInterpolants& planes, int32_t quadX, int32_t quadY, QuadInterpolants* out);
