@@ -46,13 +46,17 @@ using PixelCounts = std::map<std::pair<int, int>, int>;  // (x, y) -> times draw
 // The rasterizer's two ways to the same quads: RasterizeTriangle picks one
 // by size; the tests also force each on every triangle (the quad path only
 // where its range allows; beyond it, it hands over to the spans itself).
-enum class RasterPath { kAuto, kSpans, kQuadTests };
-constexpr RasterPath kAllPaths[] = {RasterPath::kAuto, RasterPath::kSpans, RasterPath::kQuadTests};
+// kOneQuad: OneQuadCoverage where the area lies in one quad (InOneQuad),
+// RasterizeTriangle elsewhere.
+enum class RasterPath { kAuto, kSpans, kQuadTests, kOneQuad };
+constexpr RasterPath kAllPaths[] = {RasterPath::kAuto, RasterPath::kSpans, RasterPath::kQuadTests,
+                                    RasterPath::kOneQuad};
 
 const char* PathName(RasterPath path) {
     switch (path) {
         case RasterPath::kAuto: return "RasterizeTriangle";
         case RasterPath::kSpans: return "RasterizeTriangleBySpans";
+        case RasterPath::kOneQuad: return "OneQuadCoverage";
         default: return "RasterizeTriangleByQuadTests";
     }
 }
@@ -70,8 +74,11 @@ std::vector<RasterQuad> RasterizeQuads(const Triangle& triangle, const RasterRec
         quads.insert(quads.end(), batch, batch + count);
     };
     const RasterRect area = Intersect(Intersect(edges.bounds, clip), tile);
-    if (path == RasterPath::kAuto) {
+    if (path == RasterPath::kAuto || (path == RasterPath::kOneQuad && (area.Empty() || !InOneQuad(area)))) {
         RasterizeTriangle(edges, clip, tile, sink);
+    } else if (path == RasterPath::kOneQuad) {
+        const uint32_t coverage = OneQuadCoverage(edges, area);
+        if (coverage != 0) quads.push_back({area.x0 & ~1, area.y0 & ~1, coverage});
     } else if (!area.Empty()) {
         if (path == RasterPath::kSpans) {
             RasterizeTriangleBySpans(edges, area, sink);
@@ -283,6 +290,39 @@ TEST(TriangleRasterTest, RandomTrianglesMatchThePerPixelRule) {
             ASSERT_EQ(Draw({triangle}, area, kWholeArea, path), expected) << "triangle " << i << ", " << PathName(path);
         }
     }
+}
+
+// Pixel-sized triangles (a dense mesh's), on half-pixel and 1/256-pixel
+// positions, clipped by small rectangles: most of their areas lie in one
+// quad, where OneQuadCoverage answers; every pixel as ReferenceCovers says.
+TEST(TriangleRasterTest, PixelSizedTrianglesMatchThePerPixelRule) {
+    std::mt19937 random(11);
+    std::uniform_int_distribution<int> corner(0, 8 * 256);   // 1/256 pixels
+    std::uniform_int_distribution<int> offset(-320, 320);  // within 1.25 pixels
+    std::uniform_int_distribution<int> clipEdge(0, 9);
+    unsigned inOneQuad = 0;
+    for (int i = 0; i < 3000; ++i) {
+        Triangle triangle;
+        const Point base{corner(random) / 256.0, corner(random) / 256.0};
+        for (Point& p : triangle.v) {
+            p = {base.x + offset(random) / 256.0, base.y + offset(random) / 256.0};
+            if (i % 2 == 0) p = {std::round(p.x * 2.0) / 2.0, std::round(p.y * 2.0) / 2.0};
+        }
+        RasterRect clip{clipEdge(random), clipEdge(random), 0, 0};
+        clip.x1 = clip.x0 + 1 + clipEdge(random);
+        clip.y1 = clip.y0 + 1 + clipEdge(random);
+        if (i % 4 == 0) clip = {-4, -4, 16, 16};
+        TriangleEdges edges;
+        if (SetupTriangleEdges(Vertex(triangle.v[0]), Vertex(triangle.v[1]), Vertex(triangle.v[2]), &edges)) {
+            const RasterRect area = Intersect(edges.bounds, clip);
+            inOneQuad += !area.Empty() && InOneQuad(area);
+        }
+        const PixelCounts expected = ReferenceCoverage(triangle, clip);
+        for (const RasterPath path : kAllPaths) {
+            ASSERT_EQ(Draw({triangle}, clip, kWholeArea, path), expected) << "triangle " << i << ", " << PathName(path);
+        }
+    }
+    EXPECT_GT(inOneQuad, 300u) << inOneQuad;  // the one-quad path was taken often
 }
 
 // --- shared edges: no pixel twice, none missed ----------------------------------

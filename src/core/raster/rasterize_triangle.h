@@ -225,6 +225,38 @@ void RasterizeTriangleByQuadTests(const TriangleEdges& triangle, const RasterRec
     }
 }
 
+// Whether the pixels of the non-empty `area` all lie in one quad (one 2x2
+// block at even coordinates): the usual case for the pixel-sized triangles
+// of a dense mesh.
+inline bool InOneQuad(const RasterRect& area) {
+    return (area.x0 & ~1) == ((area.x1 - 1) & ~1) && (area.y0 & ~1) == ((area.y1 - 1) & ~1);
+}
+
+// For a non-empty `area` inside the triangle's bounds that InOneQuad
+// accepts: the coverage of its quad (top-left pixel (area.x0 & ~1,
+// area.y0 & ~1)), the pixels inside both the triangle and the area, 0 when
+// none is. That is the one quad the rasterizer emits for the triangle in
+// that area, or none. Exact for any triangle the setup accepts: the edge
+// values are 64-bit, as TriangleEdges allows; no path choice, no batch.
+inline uint32_t OneQuadCoverage(const TriangleEdges& triangle, const RasterRect& area) {
+    const int64_t quadX = area.x0 & ~1, quadY = area.y0 & ~1;
+    uint32_t outside = 0;
+    for (const EdgeFunction& edge : triangle.edge) {
+        const int64_t value = edge.a * (quadX * kSubPixelScale - edge.originX) +
+                              edge.b * (quadY * kSubPixelScale - edge.originY) - edge.bias;
+        const int64_t stepX = edge.a * kSubPixelScale, stepY = edge.b * kSubPixelScale;
+        // Bit i for pixel (quadX + (i & 1), quadY + (i >> 1)): outside when negative.
+        outside |= static_cast<uint32_t>(static_cast<uint64_t>(value) >> 63) |
+                   static_cast<uint32_t>(static_cast<uint64_t>(value + stepX) >> 63) << 1 |
+                   static_cast<uint32_t>(static_cast<uint64_t>(value + stepY) >> 63) << 2 |
+                   static_cast<uint32_t>(static_cast<uint64_t>(value + stepX + stepY) >> 63) << 3;
+    }
+    // Pixel rows and columns of the quad outside the area.
+    const uint32_t rowMask = (quadY >= area.y0 ? 0x3u : 0u) | (quadY + 1 < area.y1 ? 0xCu : 0u);
+    const uint32_t columnMask = (quadX >= area.x0 ? 0x5u : 0u) | (quadX + 1 < area.x1 ? 0xAu : 0u);
+    return ~outside & rowMask & columnMask & 15u;
+}
+
 // Emits the quads of `triangle` that have a covered pixel inside
 // clip ∩ tile, calling sink(const RasterQuad* quads, unsigned count) with
 // up to kRasterQuadBatch quads at a time, in row-major order. `clip` is the

@@ -140,6 +140,11 @@ using TrianglePieceSource = std::function<TriangleSlice(unsigned piece, ScreenPr
 struct SetUpTriangle {
     TriangleEdges edges;
     uint32_t primitive;  // index into the piece's screen primitives
+    // Pixel-centre coverage only: when the triangle's pixels within the clip
+    // rectangle lie in one quad (InOneQuad), that quad's coverage (never 0:
+    // such a triangle without any is dropped at set-up); 0 otherwise. The
+    // quad is the one RasterizeTriangle would emit, so it is drawn without.
+    uint32_t quadCoverage;
 };
 
 // The triangles one piece draws in one tile: binned[begin, end).
@@ -195,11 +200,26 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
         const ScreenVertex& v2 = piece->slice.Vertex(p.vertex[2]);
         SetUpTriangle& triangle = piece->triangles[piece->triangleCount];
         TriangleEdges& edges = triangle.edges;
-        const bool accepted = perSample ? SetupTriangleEdgesForSamples(v0, v1, v2, &edges) &&
-                                              TriangleSamplesMayCoverRect(edges, clip)
-                                        : SetupTriangleEdges(v0, v1, v2, &edges) && TriangleMayCoverRect(edges, clip);
-        const RasterRect box = Intersect(edges.bounds, clip);
-        if (!accepted || box.Empty()) continue;
+        triangle.quadCoverage = 0;
+        RasterRect box;
+        if (perSample) {
+            if (!SetupTriangleEdgesForSamples(v0, v1, v2, &edges) || !TriangleSamplesMayCoverRect(edges, clip)) continue;
+            box = Intersect(edges.bounds, clip);
+            if (box.Empty()) continue;
+        } else {
+            if (!SetupTriangleEdges(v0, v1, v2, &edges)) continue;
+            box = Intersect(edges.bounds, clip);
+            if (box.Empty()) continue;
+            // A pixel-sized triangle: its one quad's exact coverage instead
+            // of the conservative test (dropping one that covers nothing
+            // changes no pixel: it would have emitted no quad).
+            if (InOneQuad(box)) {
+                triangle.quadCoverage = OneQuadCoverage(edges, box);
+                if (triangle.quadCoverage == 0) continue;
+            } else if (!TriangleMayCoverRect(edges, clip)) {
+                continue;
+            }
+        }
         triangle.primitive = primitive;
         const uint32_t index = uint32_t(piece->triangleCount++);
         piece->area += uint64_t(box.x1 - box.x0) * uint64_t(box.y1 - box.y0);
@@ -272,9 +292,22 @@ void SetUpShading(const TriangleDrawContext& context, const TriangleSlice& slice
     out->merge.counterClockwise = !triangle.edges.clockwise;
 }
 
-void DrawTriangleInTile(const TriangleDrawContext& context, const TriangleEdges& edges,
+void DrawTriangleInTile(const TriangleDrawContext& context, const SetUpTriangle& triangle,
                         const TriangleShading& shading, const RasterRect& rect) {
     const PixelPipelineSetup& setup = context.setup;
+    const TriangleEdges& edges = triangle.edges;
+    if (triangle.quadCoverage != 0) {
+        // The one quad, inside one tile (tiles hold whole quads): the batch
+        // of one RasterizeTriangle would have given the sink.
+        const RasterRect box = Intersect(edges.bounds, setup.clip);
+        const RasterQuad quad{box.x0 & ~1, box.y0 & ~1, triangle.quadCoverage};
+        if (context.mode == TriangleCoverage::kPixelCentres) {
+            ShadeRasterQuads<false>(setup, shading, &quad, 1);
+        } else {
+            ShadeRasterQuads<true>(setup, shading, &quad, 1);
+        }
+        return;
+    }
     switch (context.mode) {
     case TriangleCoverage::kPixelCentres:
         RasterizeTriangle(edges, setup.clip, rect, [&](const RasterQuad* quads, unsigned count) {
@@ -341,7 +374,7 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
             for (uint32_t e = bin->begin; e < bin->end; ++e) {
                 const SetUpTriangle& triangle = piece.triangles[piece.binned[e]];
                 SetUpShading(context, piece.slice, triangle, &shading);
-                DrawTriangleInTile(context, triangle.edges, shading, rect);
+                DrawTriangleInTile(context, triangle, shading, rect);
             }
         }
     };
