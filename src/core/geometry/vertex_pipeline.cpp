@@ -39,10 +39,13 @@ struct FetchContext {
     }
 };
 
-// Fetches vertex `vertexIndex` into `slotCount` Vec4s (absent slots (0, 0,
-// 0, 1)); false when it reads outside a stream. Each stream reads element
-// `vertex`, instance-data streams the instance's element.
-bool FetchOne(const FetchContext& context, int64_t vertexIndex, Vec4* slots, unsigned slotCount) {
+// Fetches vertex `vertexIndex` into the Vec4s of `slots` that the layout's
+// elements name; false when it reads outside a stream. Each stream reads
+// element `vertex`, instance-data streams the instance's element. The other
+// slots are left alone: FetchVertex writes every element's whole Vec4 each
+// time, so the slots it writes are the same for every vertex of a draw and
+// a caller's defaults in the others, set once, stay.
+bool FetchInto(const FetchContext& context, int64_t vertexIndex, Vec4* slots) {
     uint32_t elementIndex[kVertexStreams];
     const uint32_t vertex = ToFetchIndex(vertexIndex);
     if (context.anyInstanceData) {
@@ -51,9 +54,14 @@ bool FetchOne(const FetchContext& context, int64_t vertexIndex, Vec4* slots, uns
     } else {
         std::fill_n(elementIndex, kVertexStreams, vertex);  // a few vector stores, no selects
     }
-    for (unsigned i = 0; i < slotCount; ++i) slots[i] = {0.0f, 0.0f, 0.0f, 1.0f};
     const bool whole = FetchVertex(*context.layout, context.views, elementIndex, slots);
     return vertex != kOutOfRangeIndex && whole;
+}
+
+// FetchInto with every slot set first: absent slots (0, 0, 0, 1).
+bool FetchOne(const FetchContext& context, int64_t vertexIndex, Vec4* slots, unsigned slotCount) {
+    for (unsigned i = 0; i < slotCount; ++i) slots[i] = {0.0f, 0.0f, 0.0f, 1.0f};
+    return FetchInto(context, vertexIndex, slots);
 }
 
 // Processes indices[first, first + count) into the same entries of
@@ -70,9 +78,11 @@ void ProcessVertexRange(const VertexSource& source, const FetchContext& context,
         RunShaderVertices(*source.shader, inputs.data(), count, out->processed.data() + first);
         return;
     }
+    // The absent slots' defaults once for the range (FetchInto); RunFfVertexProgram only reads `inputs`.
+    Vec4 inputs[kFfInputCount];
+    for (Vec4& slot : inputs) slot = {0.0f, 0.0f, 0.0f, 1.0f};
     for (size_t i = first; i < first + count; ++i) {
-        Vec4 inputs[kFfInputCount];
-        out->valid[i] = FetchOne(context, indices[i], inputs, kFfInputCount);
+        out->valid[i] = FetchInto(context, indices[i], inputs);
         RunFfVertexProgram(setup, inputs, &out->processed[i]);
     }
 }
