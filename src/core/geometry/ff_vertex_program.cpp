@@ -42,26 +42,19 @@ void RunPretransformed(const FfVertexSetup& setup, const Vec4* inputs, Processed
 
 }  // namespace
 
-void RunFfVertexProgram(const FfVertexSetup& setup, const Vec4* inputs, ProcessedVertex* out) {
+void RunFfVertexProgramWithoutColors(const FfVertexSetup& setup, const Vec4* inputs, ProcessedVertex* out,
+                                     LightingInput* lighting) {
     for (Vec4& varying : out->varyings) varying = kDefaultInput;
-    if (setup.pretransformed) {
-        RunPretransformed(setup, inputs, out);
-        return;
-    }
-
     const CameraSpaceGeometry camera = BlendVertex(setup.blend, inputs);
     out->position = Transform(Vec4{camera.position.x, camera.position.y, camera.position.z, 1.0f}, setup.projection);
 
     // NORMALIZENORMALS FALSE leaves the length a scaled world matrix gives
     // (spec partC R-C.34.4): lighting sees it as is.
     const Vec3 normal = setup.normalizeNormals ? Normalize(camera.normal) : camera.normal;
-    LightingInput lighting = VertexColorInputs(setup, inputs);
-    lighting.position = camera.position;
-    lighting.normal = normal;
-    lighting.hasNormal = Has(setup, kFfNormal0);
-    const LitColors colors = setup.lighting ? LightVertex(setup.lightingSetup, lighting) : UnlitVertexColors(lighting);
-    out->varyings[kVaryingDiffuse] = colors.diffuse;
-    out->varyings[kVaryingSpecular] = colors.specular;
+    *lighting = VertexColorInputs(setup, inputs);
+    lighting->position = camera.position;
+    lighting->normal = normal;
+    lighting->hasNormal = Has(setup, kFfNormal0);
 
     out->varyings[kVaryingFog] = {VertexFogFactor(setup.fog, camera.position), 0.0f, 0.0f, 1.0f};
 
@@ -77,6 +70,19 @@ void RunFfVertexProgram(const FfVertexSetup& setup, const Vec4* inputs, Processe
 
     const float size = PointSize(setup.pointSize, Has(setup, kFfPointSize), inputs[kFfPointSize].x, camera.position);
     out->varyings[kVaryingPointSize] = {size, 0.0f, 0.0f, 1.0f};
+}
+
+void RunFfVertexProgram(const FfVertexSetup& setup, const Vec4* inputs, ProcessedVertex* out) {
+    if (setup.pretransformed) {
+        for (Vec4& varying : out->varyings) varying = kDefaultInput;
+        RunPretransformed(setup, inputs, out);
+        return;
+    }
+    LightingInput lighting;
+    RunFfVertexProgramWithoutColors(setup, inputs, out, &lighting);
+    const LitColors colors = setup.lighting ? LightVertex(setup.lightingSetup, lighting) : UnlitVertexColors(lighting);
+    out->varyings[kVaryingDiffuse] = colors.diffuse;
+    out->varyings[kVaryingSpecular] = colors.specular;
 }
 
 }  // namespace soft9

@@ -55,4 +55,11 @@ struct FfVertexSetup {
 // absent slots (0, 0, 0, 1).
 void RunFfVertexProgram(const FfVertexSetup& setup, const Vec4* inputs, ProcessedVertex* out);
 
+// RunFfVertexProgram for a vertex that is not pre-transformed, less the
+// colors: everything of `out` but the diffuse and specular varyings, and in
+// *lighting what LightVertex (or UnlitVertexColors) takes, for a caller that
+// lights several vertices at once (ff_lighting_four.h).
+void RunFfVertexProgramWithoutColors(const FfVertexSetup& setup, const Vec4* inputs, ProcessedVertex* out,
+                                     LightingInput* lighting);
+
 }  // namespace soft9

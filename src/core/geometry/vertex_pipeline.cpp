@@ -1,5 +1,6 @@
 #include "core/geometry/vertex_pipeline.h"
 
+#include "core/geometry/ff_lighting_four.h"
 #include "core/geometry/screen_primitives.h"
 #include "core/geometry/shader_vertex_stage.h"
 #include "core/sched/worker_pool.h"
@@ -81,7 +82,26 @@ void ProcessVertexRange(const VertexSource& source, const FetchContext& context,
     // The absent slots' defaults once for the range (FetchInto); RunFfVertexProgram only reads `inputs`.
     Vec4 inputs[kFfInputCount];
     for (Vec4& slot : inputs) slot = {0.0f, 0.0f, 0.0f, 1.0f};
-    for (size_t i = first; i < first + count; ++i) {
+    size_t i = first;
+    const auto has = [&](unsigned slot) { return ((setup.presentInputs >> slot) & 1u) != 0; };
+    if (!setup.pretransformed && setup.lighting &&
+        CanLightFourVertices(setup.lightingSetup, has(kFfNormal0), has(kFfDiffuse), has(kFfSpecular))) {
+        // Lit four vertices at a time (the same colors as one by one).
+        for (; i + 4 <= first + count; i += 4) {
+            LightingInput lighting[4];
+            LitColors colors[4];
+            for (unsigned j = 0; j < 4; ++j) {
+                out->valid[i + j] = FetchInto(context, indices[i + j], inputs);
+                RunFfVertexProgramWithoutColors(setup, inputs, &out->processed[i + j], &lighting[j]);
+            }
+            LightFourVertices(setup.lightingSetup, lighting, colors);
+            for (unsigned j = 0; j < 4; ++j) {
+                out->processed[i + j].varyings[kVaryingDiffuse] = colors[j].diffuse;
+                out->processed[i + j].varyings[kVaryingSpecular] = colors[j].specular;
+            }
+        }
+    }
+    for (; i < first + count; ++i) {
         out->valid[i] = FetchInto(context, indices[i], inputs);
         RunFfVertexProgram(setup, inputs, &out->processed[i]);
     }
