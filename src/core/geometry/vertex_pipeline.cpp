@@ -6,6 +6,9 @@
 #include "core/sched/worker_pool.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 namespace soft9 {
@@ -139,8 +142,33 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
     out->valid.clear();
     out->order.clear();
     if (sequence.empty()) return;
-    const auto [lowest, highest] = std::minmax_element(sequence.begin(), sequence.end());
-    const uint64_t span = uint64_t(*highest - *lowest) + 1;
+    // A large draw's passes over its sequence (millions of indices) run on
+    // the workers where they are independent per entry; the results do not
+    // depend on how they are split.
+    constexpr size_t kEntriesPerTask = size_t{1} << 16;
+    WorkerPool& pool = WorkerPool::Instance();
+    const unsigned tasks = unsigned((sequence.size() + kEntriesPerTask - 1) / kEntriesPerTask);
+    const bool spread = tasks >= 2 && pool.ThreadCount() >= 2;
+    const auto forEachTask = [&](const std::function<void(size_t, size_t)>& range) {
+        if (!spread) return range(0, sequence.size());
+        pool.ParallelFor(tasks, [&](unsigned task) {
+            const size_t first = size_t(task) * kEntriesPerTask;
+            range(first, std::min(sequence.size(), first + kEntriesPerTask));
+        });
+    };
+    // The lowest and highest index, per task and then over the tasks.
+    std::vector<std::pair<int64_t, int64_t>> extremes(spread ? tasks : 1, {INT64_MAX, INT64_MIN});
+    forEachTask([&](size_t first, size_t stop) {
+        const auto [low, high] = std::minmax_element(sequence.begin() + first, sequence.begin() + stop);
+        extremes[first / kEntriesPerTask] = {*low, *high};
+    });
+    int64_t lowestIndex = INT64_MAX, highestIndex = INT64_MIN;
+    for (const auto& [low, high] : extremes) {
+        lowestIndex = std::min(lowestIndex, low);
+        highestIndex = std::max(highestIndex, high);
+    }
+    const int64_t lowest = lowestIndex;
+    const uint64_t span = uint64_t(highestIndex - lowestIndex) + 1;
 
     // Scratch kept per thread for the next draw (a draw never runs inside
     // another on the same thread); a large draw's is given back below.
@@ -151,15 +179,20 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
         // The usual case (a mesh's indices cover a compact range): mark the
         // vertices used, process each once, map draw vertices to them.
         slotOf.assign(span, kOutOfRangeIndex);
-        for (int64_t index : sequence) slotOf[size_t(index - *lowest)] = 0;
+        for (int64_t index : sequence) slotOf[size_t(index - lowest)] = 0;
         uint32_t next = 0;
         for (uint64_t offset = 0; offset < span; ++offset) {
             if (slotOf[offset] != 0) continue;
             slotOf[offset] = next++;
-            indices.push_back(*lowest + int64_t(offset));
+            indices.push_back(lowest + int64_t(offset));
         }
         out->order.resize(sequence.size());
-        for (size_t i = 0; i < sequence.size(); ++i) out->order[i] = slotOf[size_t(sequence[i] - *lowest)];
+        // slotOf is this thread's (thread_local): the workers get its data.
+        const uint32_t* slots = slotOf.data();
+        uint32_t* order = out->order.data();
+        forEachTask([&](size_t first, size_t stop) {
+            for (size_t i = first; i < stop; ++i) order[i] = slots[size_t(sequence[i] - lowest)];
+        });
     } else {
         // Scattered indices: process per draw vertex, without sharing.
         indices = sequence;
