@@ -1,10 +1,14 @@
 #include "core/geometry/vertex_pipeline.h"
 
+#include "core/geometry/ff_lighting_four.h"
 #include "core/geometry/screen_primitives.h"
 #include "core/geometry/shader_vertex_stage.h"
 #include "core/sched/worker_pool.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 namespace soft9 {
@@ -39,10 +43,13 @@ struct FetchContext {
     }
 };
 
-// Fetches vertex `vertexIndex` into `slotCount` Vec4s (absent slots (0, 0,
-// 0, 1)); false when it reads outside a stream. Each stream reads element
-// `vertex`, instance-data streams the instance's element.
-bool FetchOne(const FetchContext& context, int64_t vertexIndex, Vec4* slots, unsigned slotCount) {
+// Fetches vertex `vertexIndex` into the Vec4s of `slots` that the layout's
+// elements name; false when it reads outside a stream. Each stream reads
+// element `vertex`, instance-data streams the instance's element. The other
+// slots are left alone: FetchVertex writes every element's whole Vec4 each
+// time, so the slots it writes are the same for every vertex of a draw and
+// a caller's defaults in the others, set once, stay.
+bool FetchInto(const FetchContext& context, int64_t vertexIndex, Vec4* slots) {
     uint32_t elementIndex[kVertexStreams];
     const uint32_t vertex = ToFetchIndex(vertexIndex);
     if (context.anyInstanceData) {
@@ -51,9 +58,14 @@ bool FetchOne(const FetchContext& context, int64_t vertexIndex, Vec4* slots, uns
     } else {
         std::fill_n(elementIndex, kVertexStreams, vertex);  // a few vector stores, no selects
     }
-    for (unsigned i = 0; i < slotCount; ++i) slots[i] = {0.0f, 0.0f, 0.0f, 1.0f};
     const bool whole = FetchVertex(*context.layout, context.views, elementIndex, slots);
     return vertex != kOutOfRangeIndex && whole;
+}
+
+// FetchInto with every slot set first: absent slots (0, 0, 0, 1).
+bool FetchOne(const FetchContext& context, int64_t vertexIndex, Vec4* slots, unsigned slotCount) {
+    for (unsigned i = 0; i < slotCount; ++i) slots[i] = {0.0f, 0.0f, 0.0f, 1.0f};
+    return FetchInto(context, vertexIndex, slots);
 }
 
 // Processes indices[first, first + count) into the same entries of
@@ -70,9 +82,30 @@ void ProcessVertexRange(const VertexSource& source, const FetchContext& context,
         RunShaderVertices(*source.shader, inputs.data(), count, out->processed.data() + first);
         return;
     }
-    for (size_t i = first; i < first + count; ++i) {
-        Vec4 inputs[kFfInputCount];
-        out->valid[i] = FetchOne(context, indices[i], inputs, kFfInputCount);
+    // The absent slots' defaults once for the range (FetchInto); RunFfVertexProgram only reads `inputs`.
+    Vec4 inputs[kFfInputCount];
+    for (Vec4& slot : inputs) slot = {0.0f, 0.0f, 0.0f, 1.0f};
+    size_t i = first;
+    const auto has = [&](unsigned slot) { return ((setup.presentInputs >> slot) & 1u) != 0; };
+    if (!setup.pretransformed && setup.lighting &&
+        CanLightFourVertices(setup.lightingSetup, has(kFfNormal0), has(kFfDiffuse), has(kFfSpecular))) {
+        // Lit four vertices at a time (the same colors as one by one).
+        for (; i + 4 <= first + count; i += 4) {
+            LightingInput lighting[4];
+            LitColors colors[4];
+            for (unsigned j = 0; j < 4; ++j) {
+                out->valid[i + j] = FetchInto(context, indices[i + j], inputs);
+                RunFfVertexProgramWithoutColors(setup, inputs, &out->processed[i + j], &lighting[j]);
+            }
+            LightFourVertices(setup.lightingSetup, lighting, colors);
+            for (unsigned j = 0; j < 4; ++j) {
+                out->processed[i + j].varyings[kVaryingDiffuse] = colors[j].diffuse;
+                out->processed[i + j].varyings[kVaryingSpecular] = colors[j].specular;
+            }
+        }
+    }
+    for (; i < first + count; ++i) {
+        out->valid[i] = FetchInto(context, indices[i], inputs);
         RunFfVertexProgram(setup, inputs, &out->processed[i]);
     }
 }
@@ -109,8 +142,33 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
     out->valid.clear();
     out->order.clear();
     if (sequence.empty()) return;
-    const auto [lowest, highest] = std::minmax_element(sequence.begin(), sequence.end());
-    const uint64_t span = uint64_t(*highest - *lowest) + 1;
+    // A large draw's passes over its sequence (millions of indices) run on
+    // the workers where they are independent per entry; the results do not
+    // depend on how they are split.
+    constexpr size_t kEntriesPerTask = size_t{1} << 16;
+    WorkerPool& pool = WorkerPool::Instance();
+    const unsigned tasks = unsigned((sequence.size() + kEntriesPerTask - 1) / kEntriesPerTask);
+    const bool spread = tasks >= 2 && pool.ThreadCount() >= 2;
+    const auto forEachTask = [&](const std::function<void(size_t, size_t)>& range) {
+        if (!spread) return range(0, sequence.size());
+        pool.ParallelFor(tasks, [&](unsigned task) {
+            const size_t first = size_t(task) * kEntriesPerTask;
+            range(first, std::min(sequence.size(), first + kEntriesPerTask));
+        });
+    };
+    // The lowest and highest index, per task and then over the tasks.
+    std::vector<std::pair<int64_t, int64_t>> extremes(spread ? tasks : 1, {INT64_MAX, INT64_MIN});
+    forEachTask([&](size_t first, size_t stop) {
+        const auto [low, high] = std::minmax_element(sequence.begin() + first, sequence.begin() + stop);
+        extremes[first / kEntriesPerTask] = {*low, *high};
+    });
+    int64_t lowestIndex = INT64_MAX, highestIndex = INT64_MIN;
+    for (const auto& [low, high] : extremes) {
+        lowestIndex = std::min(lowestIndex, low);
+        highestIndex = std::max(highestIndex, high);
+    }
+    const int64_t lowest = lowestIndex;
+    const uint64_t span = uint64_t(highestIndex - lowestIndex) + 1;
 
     // Scratch kept per thread for the next draw (a draw never runs inside
     // another on the same thread); a large draw's is given back below.
@@ -121,15 +179,20 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
         // The usual case (a mesh's indices cover a compact range): mark the
         // vertices used, process each once, map draw vertices to them.
         slotOf.assign(span, kOutOfRangeIndex);
-        for (int64_t index : sequence) slotOf[size_t(index - *lowest)] = 0;
+        for (int64_t index : sequence) slotOf[size_t(index - lowest)] = 0;
         uint32_t next = 0;
         for (uint64_t offset = 0; offset < span; ++offset) {
             if (slotOf[offset] != 0) continue;
             slotOf[offset] = next++;
-            indices.push_back(*lowest + int64_t(offset));
+            indices.push_back(lowest + int64_t(offset));
         }
         out->order.resize(sequence.size());
-        for (size_t i = 0; i < sequence.size(); ++i) out->order[i] = slotOf[size_t(sequence[i] - *lowest)];
+        // slotOf is this thread's (thread_local): the workers get its data.
+        const uint32_t* slots = slotOf.data();
+        uint32_t* order = out->order.data();
+        forEachTask([&](size_t first, size_t stop) {
+            for (size_t i = first; i < stop; ++i) order[i] = slots[size_t(sequence[i] - lowest)];
+        });
     } else {
         // Scattered indices: process per draw vertex, without sharing.
         indices = sequence;
