@@ -1,9 +1,10 @@
 // Sampling for the texld family over one batch's 16 lanes, shared by the
 // interpreter (Interpreter::Sample) and the JIT's sampling thunk, so that
-// both paths read textures through the same code: per quad of four lanes
-// through core/texture's channel-split SampleQuad*Channels, the result
-// written channel by channel into a [4][16] lane register. Quads with no
-// running lane, and stages with no sampler, read the no-texture value.
+// both paths read textures through the same code: the four quads of four
+// lanes in one call of core/texture's batch entry (SampleQuadsChannels, the
+// quads' work interleaved), the result written channel by channel into a
+// [4][16] lane register. Quads with no running lane, and stages with no
+// sampler, read the no-texture value.
 #pragma once
 
 #include "core/shader/shader_ir.h"
@@ -13,24 +14,28 @@
 
 namespace soft9 {
 
+static_assert(kShaderLanes == 4 * kSampleBatchQuads, "one texld samples one batch of quads");
+
 // coords: [3][kShaderLanes] (u, v, w rows); extra: the bias or LOD lanes
 // (Bias / Explicit), else unread; out: [4][kShaderLanes].
 inline void SampleShaderLanes(const SamplerSetup* setup, uint32_t exec, const float* coords, LodInput mode,
                               const float* extra, float* out) {
-    // SampleQuad*Channels' own dispatch (valid, then the routine with the
-    // mode and its lanes) hoisted out of the quad loop: once per texld.
-    const bool sampled = setup && setup->valid;
-    const SampleQuadChannelsRoutine routine = sampled ? setup->channelsRoutine : nullptr;
-    const float* lodLanes = mode == LodInput::Implicit ? nullptr : extra;
-    for (unsigned q = 0; q < kShaderLanes; q += 4) {
-        float* texel = out + q;
-        if (sampled && ((exec >> q) & 0xF)) {
-            routine(*setup, coords + q, coords + kShaderLanes + q, coords + 2 * kShaderLanes + q, mode,
-                    lodLanes ? lodLanes + q : nullptr, texel, kShaderLanes);
-        } else {
-            FillChannelsNoTexture(texel, kShaderLanes);
-        }
+    SampleBatchLanes lanes;
+    lanes.u = coords;
+    lanes.v = coords + kShaderLanes;
+    lanes.w = coords + 2 * kShaderLanes;
+    lanes.lod = mode == LodInput::Implicit ? nullptr : extra;
+    lanes.out = out;
+    lanes.channelStride = kShaderLanes;
+    lanes.quadStride = 4;
+    if (!setup) {
+        FillBatchNoTexture(kSampleBatchQuads, lanes);
+        return;
     }
+    // Quad q runs when any of its four lanes does.
+    uint32_t quads = 0;
+    for (unsigned q = 0; q < kSampleBatchQuads; ++q) quads |= ((exec >> (4 * q)) & 0xF) ? 1u << q : 0u;
+    SampleQuadsChannels(*setup, kSampleBatchQuads, quads, mode, lanes);
 }
 
 }  // namespace soft9

@@ -114,90 +114,144 @@ SOFT9_AVX2_FUNCTION __m256i Gather(const uint8_t* base, __m256i offset) {
     return _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), offset, 1);
 }
 
-// Both levels of a trilinear quad, blended by frac; `distance` is level
-// b's data minus level a's, |distance| < 2^30 (the caller checks).
-template <bool kOpaque>
-SOFT9_AVX2_FUNCTION void Trilinear(const TextureLevelView& a, const TextureLevelView& b,
-                                               ptrdiff_t distance, const sample_soa::AxisCoord& u,
-                                               const sample_soa::AxisCoord& v, float frac, __m128 out[4]) {
+// A quad's work split in three steps, so that a batch of quads can run
+// each step over all of them before the next (sample_quad.cpp's batch
+// entry): the independent quads' address chains, gathers and conversions
+// then overlap instead of each gather waiting on its own quad's addresses.
+//  1. AddressQuad: the address arithmetic, giving the taps' 32-bit offsets
+//     from one base and the weights;
+//  2. GatherQuad: the taps' DWORDs;
+//  3. BlendQuad: byte / 255 and the lerps, as channel registers.
+// Trilinear: level 0 in lanes 0-3 and level 1 in lanes 4-7 of every
+// register, the taps (x0, y0), (x1, y0), (x0, y1), (x1, y1), blended along
+// x (fx), y (fy), then the halves by the mip weight. Bilinear: rows y0
+// (lanes 0-3) and y1 (lanes 4-7), the taps x0 and x1, blended along x
+// (fx, the same in both halves), then the halves by fy (lanes 0-3).
+struct QuadTaps {
+    const uint8_t* base;
+    __m256i offset[4];  // trilinear 4, bilinear 2
+    __m256 fx, fy;
+    float mip;  // trilinear: weight of level 1
+    bool trilinear;
+};
+
+// False (nothing done): a case this form leaves to the SSE2 one (an address
+// mode other than WRAP and CLAMP, bilinear with different modes on u and v,
+// levels too far apart for 32-bit offsets). level1 and frac as in the
+// uniform plan: frac > 0 blends level1 in.
+SOFT9_AVX2_FUNCTION bool AddressQuad(const TextureView& view, const AddressMode address[2], unsigned level0,
+                                     unsigned level1, float frac, const float* u, const float* v, QuadTaps* q) {
+    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
+    if (!vectorMode(address[0]) || !vectorMode(address[1])) return false;
+    const TextureLevelView& a = view.levels[0][level0];
+    q->base = a.data;
+    const sample_soa::AxisCoord cu = sample_soa::ReduceAxis(address[0], u);
+    const sample_soa::AxisCoord cv = sample_soa::ReduceAxis(address[1], v);
+    if (!(frac > 0.0f)) {
+        if (address[0] != address[1]) return false;
+        const int w = int(a.width > 1 ? a.width : 1), h = int(a.height > 1 ? a.height : 1);
+        const Taps xy = LinearTaps(cu.mode, Both(cu.reduced, cv.reduced), w, h);
+        // Rows y0 (lanes 0-3) and y1 (lanes 4-7); x0 and x1 in both halves.
+        const __m256i y = _mm256_permute2x128_si256(xy.i0, xy.i1, 0x31);
+        const __m256i rows = _mm256_mullo_epi32(y, _mm256_set1_epi32(int(a.rowPitch)));
+        const __m256i x0 = _mm256_permute2x128_si256(xy.i0, xy.i0, 0x00);
+        const __m256i x1 = _mm256_permute2x128_si256(xy.i1, xy.i1, 0x00);
+        q->offset[0] = _mm256_add_epi32(rows, _mm256_slli_epi32(x0, 2));
+        q->offset[1] = _mm256_add_epi32(rows, _mm256_slli_epi32(x1, 2));
+        q->fx = _mm256_permute2f128_ps(xy.frac, xy.frac, 0x00);
+        q->fy = _mm256_permute2f128_ps(xy.frac, xy.frac, 0x11);
+        q->mip = 0.0f;
+        q->trilinear = false;
+        return true;
+    }
+    const TextureLevelView& b = view.levels[0][level1];
+    // (As integers: the levels may be separate allocations.)
+    const ptrdiff_t distance = ptrdiff_t(reinterpret_cast<uintptr_t>(b.data) - reinterpret_cast<uintptr_t>(a.data));
+    if (!(distance > -(ptrdiff_t(1) << 30) && distance < (ptrdiff_t(1) << 30))) return false;
     const int wa = int(a.width > 1 ? a.width : 1), ha = int(a.height > 1 ? a.height : 1);
     const int wb = int(b.width > 1 ? b.width : 1), hb = int(b.height > 1 ? b.height : 1);
-    const Taps x = LinearTaps(u.mode, Both(u.reduced, u.reduced), wa, wb);
-    const Taps y = LinearTaps(v.mode, Both(v.reduced, v.reduced), ha, hb);
+    const Taps x = LinearTaps(cu.mode, Both(cu.reduced, cu.reduced), wa, wb);
+    const Taps y = LinearTaps(cv.mode, Both(cv.reduced, cv.reduced), ha, hb);
     const __m256i pitch = Pair(int(a.rowPitch), int(b.rowPitch));
     const __m256i start = Pair(0, int(distance));
     const __m256i row0 = _mm256_add_epi32(_mm256_mullo_epi32(y.i0, pitch), start);
     const __m256i row1 = _mm256_add_epi32(_mm256_mullo_epi32(y.i1, pitch), start);
     const __m256i x0 = _mm256_slli_epi32(x.i0, 2), x1 = _mm256_slli_epi32(x.i1, 2);
-    __m256 t00[4], t10[4], t01[4], t11[4];
-    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(row0, x0)), t00);
-    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(row0, x1)), t10);
-    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(row1, x0)), t01);
-    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(row1, x1)), t11);
-    const __m128 f = _mm_set1_ps(frac);
+    q->offset[0] = _mm256_add_epi32(row0, x0);
+    q->offset[1] = _mm256_add_epi32(row0, x1);
+    q->offset[2] = _mm256_add_epi32(row1, x0);
+    q->offset[3] = _mm256_add_epi32(row1, x1);
+    q->fx = x.frac;
+    q->fy = y.frac;
+    q->mip = frac;
+    q->trilinear = true;
+    return true;
+}
+
+SOFT9_AVX2_FUNCTION void GatherQuad(const QuadTaps& q, __m256i texels[4]) {
+    texels[0] = Gather(q.base, q.offset[0]);
+    texels[1] = Gather(q.base, q.offset[1]);
+    if (q.trilinear) {
+        texels[2] = Gather(q.base, q.offset[2]);
+        texels[3] = Gather(q.base, q.offset[3]);
+    }
+}
+
+// X8R8G8B8's alpha is 1 (every tap's alpha is 1, and so is every lerp of
+// them: 1 + f * (1 - 1) = 1).
+template <bool kOpaque>
+SOFT9_AVX2_FUNCTION void BlendQuad(const QuadTaps& q, const __m256i texels[4], __m128 out[4]) {
+    if (q.trilinear) {
+        __m256 t00[4], t10[4], t01[4], t11[4];
+        UnormChannels<kOpaque>(texels[0], t00);
+        UnormChannels<kOpaque>(texels[1], t10);
+        UnormChannels<kOpaque>(texels[2], t01);
+        UnormChannels<kOpaque>(texels[3], t11);
+        const __m128 f = _mm_set1_ps(q.mip);
 #pragma GCC unroll 4
-    for (int c = 0; c < (kOpaque ? 3 : 4); ++c) {
-        const __m256 plane = Lerp(Lerp(t00[c], t10[c], x.frac), Lerp(t01[c], t11[c], x.frac), y.frac);
-        out[c] = Lerp(_mm256_castps256_ps128(plane), _mm256_extractf128_ps(plane, 1), f);
+        for (int c = 0; c < (kOpaque ? 3 : 4); ++c) {
+            const __m256 plane = Lerp(Lerp(t00[c], t10[c], q.fx), Lerp(t01[c], t11[c], q.fx), q.fy);
+            out[c] = Lerp(_mm256_castps256_ps128(plane), _mm256_extractf128_ps(plane, 1), f);
+        }
+    } else {
+        __m256 left[4], right[4];
+        UnormChannels<kOpaque>(texels[0], left);
+        UnormChannels<kOpaque>(texels[1], right);
+        const __m128 fy = _mm256_castps256_ps128(q.fy);
+#pragma GCC unroll 4
+        for (int c = 0; c < (kOpaque ? 3 : 4); ++c) {
+            const __m256 rowsBlended = Lerp(left[c], right[c], q.fx);
+            out[c] = Lerp(_mm256_castps256_ps128(rowsBlended), _mm256_extractf128_ps(rowsBlended, 1), fy);
+        }
     }
     if (kOpaque) out[3] = _mm_set1_ps(1.0f);
 }
 
-// One level, bilinear; u and v in the same mode.
-template <bool kOpaque>
-SOFT9_AVX2_FUNCTION void Bilinear(const TextureLevelView& a, const sample_soa::AxisCoord& u,
-                                              const sample_soa::AxisCoord& v, __m128 out[4]) {
-    const int w = int(a.width > 1 ? a.width : 1), h = int(a.height > 1 ? a.height : 1);
-    const Taps xy = LinearTaps(u.mode, Both(u.reduced, v.reduced), w, h);
-    // Rows y0 (lanes 0-3) and y1 (lanes 4-7); x0 and x1 in both halves.
-    const __m256i y = _mm256_permute2x128_si256(xy.i0, xy.i1, 0x31);
-    const __m256i rows = _mm256_mullo_epi32(y, _mm256_set1_epi32(int(a.rowPitch)));
-    const __m256i x0 = _mm256_permute2x128_si256(xy.i0, xy.i0, 0x00);
-    const __m256i x1 = _mm256_permute2x128_si256(xy.i1, xy.i1, 0x00);
-    const __m256 fx = _mm256_permute2f128_ps(xy.frac, xy.frac, 0x00);
-    const __m128 fy = _mm256_extractf128_ps(xy.frac, 1);
-    __m256 left[4], right[4];
-    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(rows, _mm256_slli_epi32(x0, 2))), left);
-    UnormChannels<kOpaque>(Gather(a.data, _mm256_add_epi32(rows, _mm256_slli_epi32(x1, 2))), right);
-#pragma GCC unroll 4
-    for (int c = 0; c < (kOpaque ? 3 : 4); ++c) {
-        const __m256 rowsBlended = Lerp(left[c], right[c], fx);
-        out[c] = Lerp(_mm256_castps256_ps128(rowsBlended), _mm256_extractf128_ps(rowsBlended, 1), fy);
-    }
-    if (kOpaque) out[3] = _mm_set1_ps(1.0f);
+// Channel registers of a quad stored as channel c of lane l at
+// channels[c * stride + l].
+SOFT9_AVX2_FUNCTION void StoreChannels(const __m128 out[4], float* channels, unsigned stride) {
+    _mm_storeu_ps(channels, out[0]);
+    _mm_storeu_ps(channels + stride, out[1]);
+    _mm_storeu_ps(channels + 2 * stride, out[2]);
+    _mm_storeu_ps(channels + 3 * stride, out[3]);
 }
 
 // The quad-uniform pass of an A8R8G8B8 / X8R8G8B8 texture (no sRGB):
 // levels level0 and level1 blended by frac, stored as channels (channel c
 // of lane l at channels[c * stride + l]) or, with channels null, as (r, g,
-// b, a) per lane in aos. False (nothing written): a case this form leaves
-// to the SSE2 one (an address mode other than WRAP and CLAMP, bilinear with
-// different modes on u and v, levels too far apart for 32-bit offsets).
+// b, a) per lane in aos. False (nothing written): AddressQuad's cases.
 template <bool kOpaque>
 __attribute__((target("avx2"))) bool UniformBytes(const TextureView& view, const AddressMode address[2],
                                                   unsigned level0, unsigned level1, float frac, const float* u,
                                                   const float* v, float* channels, unsigned stride, Float4* aos) {
-    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
-    if (!vectorMode(address[0]) || !vectorMode(address[1])) return false;
-    const TextureLevelView& a = view.levels[0][level0];
+    QuadTaps q;
+    if (!AddressQuad(view, address, level0, level1, frac, u, v, &q)) return false;
+    __m256i texels[4];
+    GatherQuad(q, texels);
     __m128 out[4];
-    if (!(frac > 0.0f)) {
-        if (address[0] != address[1]) return false;
-        Bilinear<kOpaque>(a, sample_soa::ReduceAxis(address[0], u), sample_soa::ReduceAxis(address[1], v), out);
-    } else {
-        const TextureLevelView& b = view.levels[0][level1];
-        // (As integers: the levels may be separate allocations.)
-        const ptrdiff_t distance =
-            ptrdiff_t(reinterpret_cast<uintptr_t>(b.data) - reinterpret_cast<uintptr_t>(a.data));
-        if (!(distance > -(ptrdiff_t(1) << 30) && distance < (ptrdiff_t(1) << 30))) return false;
-        Trilinear<kOpaque>(a, b, distance, sample_soa::ReduceAxis(address[0], u),
-                           sample_soa::ReduceAxis(address[1], v), frac, out);
-    }
+    BlendQuad<kOpaque>(q, texels, out);
     if (channels) {
-        _mm_storeu_ps(channels, out[0]);
-        _mm_storeu_ps(channels + stride, out[1]);
-        _mm_storeu_ps(channels + 2 * stride, out[2]);
-        _mm_storeu_ps(channels + 3 * stride, out[3]);
+        StoreChannels(out, channels, stride);
     } else {
         _MM_TRANSPOSE4_PS(out[0], out[1], out[2], out[3]);
         _mm_storeu_ps(&aos[0].r, out[0]);

@@ -485,6 +485,18 @@ constexpr bool kByteFetch =
 template <class Fetcher>
 constexpr bool kFloatFetch = std::is_same_v<Fetcher, texel_fetch::Float4Texels>;
 
+// The draw-wide conditions of the uniform case (what remains is the quad's
+// own: one lambda for its four lanes).
+template <class Fetcher>
+bool UniformSetup2D(const SamplerSetup& s) {
+    if constexpr (!kByteFetch<Fetcher> && !kFloatFetch<Fetcher>) {
+        return false;
+    } else {
+        return !(s.anyBorder || s.anisotropy > 1 || s.magFilter != FilterKind::Linear ||
+                 s.minFilter != FilterKind::Linear || (kFloatFetch<Fetcher> && s.srgb));
+    }
+}
+
 // False: not the uniform case (the general path runs).
 template <class Fetcher>
 bool PlanUniform2D(const SamplerSetup& s, const float* u, const float* v, LodInput lodInput,
@@ -492,10 +504,7 @@ bool PlanUniform2D(const SamplerSetup& s, const float* u, const float* v, LodInp
     if constexpr (!kByteFetch<Fetcher> && !kFloatFetch<Fetcher>) {
         return false;
     } else {
-        if (s.anyBorder || s.anisotropy > 1 || s.magFilter != FilterKind::Linear ||
-            s.minFilter != FilterKind::Linear || (kFloatFetch<Fetcher> && s.srgb)) {
-            return false;
-        }
+        if (!UniformSetup2D<Fetcher>(s)) return false;
         float lambda = 1.0f;  // !needsLod: one level, lambda cannot matter
         if (s.needsLod) {
             if (lodInput != LodInput::Implicit && !SameFourBits(lod)) return false;
@@ -606,6 +615,143 @@ template <class Fetcher>
     }
 #endif
     SampleUniform2DSse2<Fetcher>(s, plan, u, v, out, channels, stride);
+}
+
+// PlanUniform2D over a batch (UniformSetup2D holds): the quads' LOD four
+// at once in SSE2 lanes (quad q in lane q) through the same IEEE
+// operations in the same order (std::max(x2, y2) is MAXPS(y2, x2): x2 < y2
+// ? y2 : x2, NaN included), std::log2 per quad, then the plan of each.
+// Returns the quads of quadMask that are uniform (texldb / texldl: the
+// four lanes' bias / LOD with the same bits); plans[q] holds their plans.
+uint32_t PlanUniformQuads(const SamplerSetup& s, unsigned quadCount, uint32_t quadMask, LodInput lodInput,
+                          const SampleBatchLanes& lanes, UniformPlan plans[kSampleBatchQuads]) {
+    uint32_t uniform = quadMask;
+    alignas(16) float lambda[kSampleBatchQuads] = {1.0f, 1.0f, 1.0f, 1.0f};  // !needsLod: cannot matter
+    if (s.needsLod) {
+        const float* lod = lanes.lod;
+        if (lodInput != LodInput::Implicit) {
+            for (unsigned q = 0; q < quadCount; ++q) {
+                if (!SameFourBits(lod + 4 * q)) uniform &= ~(1u << q);
+            }
+        }
+        if (lodInput == LodInput::Explicit) {
+            for (unsigned q = 0; q < quadCount; ++q) lambda[q] = lod[4 * q] + s.lodBias;
+        } else {
+            // Quad q's lanes in register q, transposed to lane k of every
+            // quad in register k (a short batch through a padded copy).
+            __m128 u[4], v[4];
+            if (quadCount == kSampleBatchQuads) {
+                for (unsigned q = 0; q < 4; ++q) u[q] = _mm_loadu_ps(lanes.u + 4 * q), v[q] = _mm_loadu_ps(lanes.v + 4 * q);
+            } else {
+                alignas(16) float pu[16] = {}, pv[16] = {};
+                std::memcpy(pu, lanes.u, quadCount * 4 * sizeof(float));
+                std::memcpy(pv, lanes.v, quadCount * 4 * sizeof(float));
+                for (unsigned q = 0; q < 4; ++q) u[q] = _mm_load_ps(pu + 4 * q), v[q] = _mm_load_ps(pv + 4 * q);
+            }
+            _MM_TRANSPOSE4_PS(u[0], u[1], u[2], u[3]);
+            _MM_TRANSPOSE4_PS(v[0], v[1], v[2], v[3]);
+            const __m128 su = _mm_set1_ps(s.baseSize[0]), sv = _mm_set1_ps(s.baseSize[1]);
+            const __m128 dux = _mm_mul_ps(_mm_sub_ps(u[1], u[0]), su), dvx = _mm_mul_ps(_mm_sub_ps(v[1], v[0]), sv);
+            const __m128 duy = _mm_mul_ps(_mm_sub_ps(u[2], u[0]), su), dvy = _mm_mul_ps(_mm_sub_ps(v[2], v[0]), sv);
+            const __m128 zero = _mm_setzero_ps();
+            const __m128 x2 = _mm_add_ps(_mm_add_ps(zero, _mm_mul_ps(dux, dux)), _mm_mul_ps(dvx, dvx));
+            const __m128 y2 = _mm_add_ps(_mm_add_ps(zero, _mm_mul_ps(duy, duy)), _mm_mul_ps(dvy, dvy));
+            alignas(16) float major2[4];
+            _mm_store_ps(major2, _mm_max_ps(y2, x2));
+            for (unsigned q = 0; q < quadCount; ++q) {
+                if (!((uniform >> q) & 1)) continue;
+                const float quadLambda = 0.5f * std::log2(major2[q]);
+                lambda[q] = quadLambda + s.lodBias + (lodInput == LodInput::Bias ? lod[4 * q] : 0.0f);
+            }
+        }
+    }
+    // PlanUniform2D's plan, quad q in lane q.
+    alignas(16) int level0[4], level1[4];
+    alignas(16) float frac[4] = {0, 0, 0, 0};
+    const __m128i first = _mm_set1_epi32(int(s.firstLevel)), last = _mm_set1_epi32(int(s.lastLevel));
+    if (s.mip == MipMode::None) {
+        _mm_store_si128(reinterpret_cast<__m128i*>(level0), first);
+        _mm_store_si128(reinterpret_cast<__m128i*>(level1), first);
+    } else {
+        using sample_simd::Select;
+        const __m128 x = _mm_load_ps(lambda);
+        const __m128i minify = _mm_castps_si128(_mm_cmpgt_ps(x, _mm_setzero_ps()));  // NaN: not
+        const __m128 lc = sample_simd::ClampRange(x, float(s.firstLevel), float(s.lastLevel));
+        if (s.mip == MipMode::Point) {
+            __m128i l = _mm_cvttps_epi32(_mm_add_ps(lc, _mm_set1_ps(0.5f)));
+            l = Select(_mm_cmpgt_epi32(l, last), last, l);  // std::min(l, last)
+            l = Select(minify, l, first);
+            _mm_store_si128(reinterpret_cast<__m128i*>(level0), l);
+            _mm_store_si128(reinterpret_cast<__m128i*>(level1), l);
+        } else {
+            const __m128i l0 = _mm_cvttps_epi32(lc);  // lc >= 0: truncation is floor
+            __m128i l1 = _mm_add_epi32(l0, _mm_set1_epi32(1));
+            l1 = Select(_mm_cmpgt_epi32(l1, last), last, l1);  // std::min(l0 + 1, last)
+            const __m128 f =
+                _mm_andnot_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(l1, l0)), _mm_sub_ps(lc, _mm_cvtepi32_ps(l0)));
+            _mm_store_si128(reinterpret_cast<__m128i*>(level0), Select(minify, l0, first));
+            _mm_store_si128(reinterpret_cast<__m128i*>(level1), Select(minify, l1, first));
+            _mm_store_ps(frac, _mm_and_ps(_mm_castsi128_ps(minify), f));
+        }
+    }
+    for (unsigned q = 0; q < quadCount; ++q) {
+        plans[q].level0 = unsigned(level0[q]);
+        plans[q].level1 = unsigned(level1[q]);
+        plans[q].frac = frac[q];
+    }
+    return uniform;
+}
+
+#if SOFT9_SAMPLE_AVX2
+// The uniform quads of a batch through sample_avx2.h's three steps, each
+// over all the quads before the next. Returns the quads of `quads` it left
+// to the SSE2 pass (AddressQuad's cases).
+template <bool kOpaque>
+__attribute__((target("avx2"))) uint32_t UniformBytesBatch(const SamplerSetup& s, unsigned quadCount,
+                                                           uint32_t quads, const UniformPlan* plans,
+                                                           const SampleBatchLanes& lanes) {
+    sample_avx2::QuadTaps taps[kSampleBatchQuads];
+    uint32_t done = 0;
+    for (unsigned q = 0; q < quadCount; ++q) {
+        if (((quads >> q) & 1) && sample_avx2::AddressQuad(*s.texture, s.address, plans[q].level0, plans[q].level1,
+                                                           plans[q].frac, lanes.u + 4 * q, lanes.v + 4 * q,
+                                                           &taps[q])) {
+            done |= 1u << q;
+        }
+    }
+    __m256i texels[kSampleBatchQuads][4];
+    for (unsigned q = 0; q < quadCount; ++q) {
+        if ((done >> q) & 1) sample_avx2::GatherQuad(taps[q], texels[q]);
+    }
+    for (unsigned q = 0; q < quadCount; ++q) {
+        if (!((done >> q) & 1)) continue;
+        __m128 out[4];
+        sample_avx2::BlendQuad<kOpaque>(taps[q], texels[q], out);
+        sample_avx2::StoreChannels(out, lanes.out + q * lanes.quadStride, lanes.channelStride);
+    }
+    return quads & ~done;
+}
+#endif
+
+// The uniform quads of a batch: AVX2's batch where it applies, the
+// per-quad SSE2 pass for the rest.
+template <class Fetcher>
+void SampleUniformBatch2D(const SamplerSetup& s, unsigned quadCount, uint32_t quads, const UniformPlan* plans,
+                          const SampleBatchLanes& lanes) {
+#if SOFT9_SAMPLE_AVX2
+    if constexpr (kByteFetch<Fetcher>) {
+        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+        if (!s.srgb && g_sampleAvx2.load(std::memory_order_relaxed)) {
+            quads = UniformBytesBatch<opaque>(s, quadCount, quads, plans, lanes);
+        }
+    }
+#endif
+    for (unsigned q = 0; q < quadCount; ++q) {
+        if ((quads >> q) & 1) {
+            SampleUniform2DSse2<Fetcher>(s, plans[q], lanes.u + 4 * q, lanes.v + 4 * q, nullptr,
+                                         lanes.out + q * lanes.quadStride, lanes.channelStride);
+        }
+    }
 }
 #endif
 
@@ -725,6 +871,45 @@ void SampleQuadChannelsImpl(const SamplerSetup& s, const float* u, const float* 
     SampleQuadChannelsGeneral<Fetcher, Type>(s, u, v, w, lodInput, lod, out, stride);
 }
 
+// The batch: the uniform 2-D quads together (SampleUniformBatch2D), every
+// other quad of the mask through the per-quad routine.
+template <class Fetcher, TextureType Type>
+void SampleQuadsChannelsImpl(const SamplerSetup& s, unsigned quadCount, uint32_t quadMask, LodInput lodInput,
+                             const SampleBatchLanes& lanes) {
+    quadMask &= (1u << quadCount) - 1;
+    uint32_t rest = quadMask;
+#if SOFT9_SAMPLE_SIMD
+    if constexpr (Type == TextureType::Texture2D) {
+        if (UniformSetup2D<Fetcher>(s)) {
+            UniformPlan plans[kSampleBatchQuads];
+            const uint32_t uniform = PlanUniformQuads(s, quadCount, quadMask, lodInput, lanes, plans);
+            SampleUniformBatch2D<Fetcher>(s, quadCount, uniform, plans, lanes);
+            rest &= ~uniform;
+        }
+    }
+#endif
+    for (unsigned q = 0; q < quadCount; ++q) {
+        float* out = lanes.out + q * lanes.quadStride;
+        if ((rest >> q) & 1) {
+            SampleQuadChannelsImpl<Fetcher, Type>(s, lanes.u + 4 * q, lanes.v + 4 * q,
+                                                  lanes.w ? lanes.w + 4 * q : nullptr, lodInput,
+                                                  lanes.lod ? lanes.lod + 4 * q : nullptr, out, lanes.channelStride);
+        } else if (!((quadMask >> q) & 1)) {
+            FillChannelsNoTexture(out, lanes.channelStride);
+        }
+    }
+}
+
+template <class Fetcher>
+void SampleQuadsChannelsFor(const SamplerSetup& s, unsigned quadCount, uint32_t quadMask, LodInput lodInput,
+                            const SampleBatchLanes& lanes) {
+    switch (s.texture->type) {
+        case TextureType::Cube: return SampleQuadsChannelsImpl<Fetcher, TextureType::Cube>(s, quadCount, quadMask, lodInput, lanes);
+        case TextureType::Volume: return SampleQuadsChannelsImpl<Fetcher, TextureType::Volume>(s, quadCount, quadMask, lodInput, lanes);
+        default: return SampleQuadsChannelsImpl<Fetcher, TextureType::Texture2D>(s, quadCount, quadMask, lodInput, lanes);
+    }
+}
+
 template <class Fetcher>
 SampleQuadRoutine PickForType(TextureType type) {
     switch (type) {
@@ -770,6 +955,23 @@ SampleQuadChannelsRoutine PickSampleQuadChannelsRoutine(TextureType type, TexelF
         case TexelFetchKind::X8R8G8B8: return PickChannelsForType<texel_fetch::X8R8G8B8>(type);
         case TexelFetchKind::Float4: return PickChannelsForType<texel_fetch::Float4Texels>(type);
         default: return PickChannelsForType<texel_fetch::Decoded>(type);
+    }
+}
+
+// (Dispatched here rather than through a routine pointer in SamplerSetup,
+// whose size the pixel pipeline's setup pins: once per batch, the switch
+// costs a few instructions.)
+void SampleQuadsChannels(const SamplerSetup& s, unsigned quadCount, uint32_t quadMask, LodInput lodInput,
+                         const SampleBatchLanes& lanes) {
+    if (!s.valid) {
+        FillBatchNoTexture(quadCount, lanes);
+        return;
+    }
+    switch (s.fetch) {
+        case TexelFetchKind::A8R8G8B8: return SampleQuadsChannelsFor<texel_fetch::A8R8G8B8>(s, quadCount, quadMask, lodInput, lanes);
+        case TexelFetchKind::X8R8G8B8: return SampleQuadsChannelsFor<texel_fetch::X8R8G8B8>(s, quadCount, quadMask, lodInput, lanes);
+        case TexelFetchKind::Float4: return SampleQuadsChannelsFor<texel_fetch::Float4Texels>(s, quadCount, quadMask, lodInput, lanes);
+        default: return SampleQuadsChannelsFor<texel_fetch::Decoded>(s, quadCount, quadMask, lodInput, lanes);
     }
 }
 

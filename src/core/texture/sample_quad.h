@@ -97,6 +97,38 @@ inline void SampleQuadLodChannels(const SamplerSetup& s, const float u[4], const
     }
 }
 
+// A batch of up to kSampleBatchQuads quads at once: the bits of
+// SampleQuad*Channels on each quad, with the quads' work interleaved so
+// that it overlaps (the common 2-D case works out every quad's level plan,
+// then every quad's addresses, then the gathers, then the blends, instead
+// of each quad's gathers waiting on its own addresses).
+constexpr unsigned kSampleBatchQuads = 4;
+
+// The lanes of a batch: quad q's lane l (the lanes of SampleQuad) at [4 * q
+// + l] of u, v, w (w may be null for 2-D textures) and lod (LodInput Bias /
+// Explicit; else unread); channel c of quad q's lane l written at out[q *
+// quadStride + c * channelStride + l].
+struct SampleBatchLanes {
+    const float* u = nullptr;
+    const float* v = nullptr;
+    const float* w = nullptr;
+    const float* lod = nullptr;
+    float* out = nullptr;
+    unsigned channelStride = 4;
+    unsigned quadStride = 16;
+};
+
+inline void FillBatchNoTexture(unsigned quadCount, const SampleBatchLanes& lanes) {
+    for (unsigned q = 0; q < quadCount; ++q) FillChannelsNoTexture(lanes.out + q * lanes.quadStride, lanes.channelStride);
+}
+
+// quadMask bit q (q < quadCount <= kSampleBatchQuads): quad q is sampled
+// (as SampleQuadChannels / SampleQuadBiasChannels / SampleQuadLodChannels
+// for lodInput Implicit / Bias / Explicit); the batch's other quads, and
+// every quad of an invalid setup, read the no-texture value (0, 0, 0, 1).
+void SampleQuadsChannels(const SamplerSetup& s, unsigned quadCount, uint32_t quadMask, LodInput lodInput,
+                         const SampleBatchLanes& lanes);
+
 // Whether the quad-uniform 2-D pass may use its AVX2 form where the CPU has
 // AVX2 (the default) or keeps to SSE2; both give the same bits (for tests
 // that check so). Returns whether the AVX2 form is now in use.
