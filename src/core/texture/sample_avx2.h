@@ -197,10 +197,27 @@ SOFT9_AVX2_FUNCTION void GatherQuad(const QuadTaps& q, __m256i texels[4]) {
     }
 }
 
-// X8R8G8B8's alpha is 1 (every tap's alpha is 1, and so is every lerp of
-// them: 1 + f * (1 - 1) = 1).
+// Whether every tap's alpha byte is 0xff (an opaque texture's, A8R8G8B8 or
+// a decoded DXT1 without transparent blocks, the common case).
+SOFT9_AVX2_FUNCTION bool OpaqueTaps(const QuadTaps& q, const __m256i texels[4]) {
+    __m256i all = _mm256_and_si256(texels[0], texels[1]);
+    if (q.trilinear) all = _mm256_and_si256(all, _mm256_and_si256(texels[2], texels[3]));
+    const unsigned ones = unsigned(_mm256_movemask_epi8(_mm256_cmpeq_epi8(all, _mm256_set1_epi8(-1))));
+    return (ones & 0x88888888u) == 0x88888888u;
+}
+
+// X8R8G8B8's alpha is 1, and so is that of taps whose alpha bytes are all
+// 0xff: every tap's alpha is 255 / 255 = 1, and so is every lerp of them (1
+// + f * (1 - 1) = 1 + f * 0 = 1, the weights being finite), so those skip
+// the alpha channel's conversions and lerps.
 template <bool kOpaque>
 SOFT9_AVX2_FUNCTION void BlendQuad(const QuadTaps& q, const __m256i texels[4], __m128 out[4]) {
+    if constexpr (!kOpaque) {
+        if (OpaqueTaps(q, texels)) {
+            BlendQuad<true>(q, texels, out);
+            return;
+        }
+    }
     if (q.trilinear) {
         __m256 t00[4], t10[4], t01[4], t11[4];
         UnormChannels<kOpaque>(texels[0], t00);
