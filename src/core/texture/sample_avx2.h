@@ -51,33 +51,50 @@ SOFT9_AVX2_FUNCTION __m256i Pair(int low, int high) {
     return _mm256_setr_epi32(low, low, low, low, high, high, high, high);
 }
 
-// The taps of two sets of four lanes on axes of n (lanes 0-3) and m texels
-// (lanes 4-7), both in `mode` (WRAP or CLAMP): sample_soa.h's LinearTaps.
+// Two axes of n (lanes 0-3) and m texels (lanes 4-7), both in `mode` (WRAP
+// or CLAMP): the constants of their address arithmetic.
+struct AxisPair {
+    __m256 size;
+    __m256i count, last;
+    AddressMode mode;
+    bool powersOfTwo;
+};
+
+SOFT9_AVX2_FUNCTION AxisPair MakeAxisPair(AddressMode mode, int n, int m) {
+    AxisPair a;
+    a.count = Pair(n, m);
+    a.size = _mm256_cvtepi32_ps(a.count);
+    a.last = Pair(n - 1, m - 1);
+    a.mode = mode;
+    a.powersOfTwo = (n & (n - 1)) == 0 && (m & (m - 1)) == 0;
+    return a;
+}
+
+// The taps of the two sets of four lanes: sample_soa.h's LinearTaps.
 struct Taps {
     __m256i i0, i1;
     __m256 frac;
 };
 
-SOFT9_AVX2_FUNCTION Taps LinearTaps(AddressMode mode, __m256 reduced, int n, int m) {
+SOFT9_AVX2_FUNCTION Taps LinearTaps(const AxisPair& axes, __m256 reduced) {
     Taps taps;
-    const __m256 size = _mm256_cvtepi32_ps(Pair(n, m));
-    const __m256 t = _mm256_sub_ps(_mm256_mul_ps(reduced, size), _mm256_set1_ps(0.5f));
+    const __m256 t = _mm256_sub_ps(_mm256_mul_ps(reduced, axes.size), _mm256_set1_ps(0.5f));
     const __m256i truncated = _mm256_cvttps_epi32(t);
     const __m256 above = _mm256_cmp_ps(_mm256_cvtepi32_ps(truncated), t, _CMP_GT_OQ);
     const __m256i i = _mm256_add_epi32(truncated, _mm256_castps_si256(above));
     taps.frac = _mm256_sub_ps(t, _mm256_cvtepi32_ps(i));
     const __m256i j = _mm256_add_epi32(i, _mm256_set1_epi32(1));
-    const __m256i last = Pair(n - 1, m - 1);
-    if (mode == AddressMode::Clamp) {
+    const __m256i last = axes.last;
+    if (axes.mode == AddressMode::Clamp) {
         const __m256i zero = _mm256_setzero_si256();
         taps.i0 = _mm256_min_epi32(_mm256_max_epi32(i, zero), last);
         taps.i1 = _mm256_min_epi32(_mm256_max_epi32(j, zero), last);
-    } else if ((n & (n - 1)) == 0 && (m & (m - 1)) == 0) {
+    } else if (axes.powersOfTwo) {
         taps.i0 = _mm256_and_si256(i, last);
         taps.i1 = _mm256_and_si256(j, last);
     } else {
         // i < 0: i += n; i > n - 1: i -= n (i in [-1, n]).
-        const __m256i count = Pair(n, m), zero = _mm256_setzero_si256();
+        const __m256i count = axes.count, zero = _mm256_setzero_si256();
         taps.i0 = _mm256_add_epi32(i, _mm256_and_si256(_mm256_cmpgt_epi32(zero, i), count));
         taps.i1 = _mm256_sub_epi32(j, _mm256_and_si256(_mm256_cmpgt_epi32(j, last), count));
     }
@@ -119,7 +136,8 @@ SOFT9_AVX2_FUNCTION __m256i Gather(const uint8_t* base, __m256i offset) {
 // entry): the independent quads' address chains, gathers and conversions
 // then overlap instead of each gather waiting on its own quad's addresses.
 //  1. AddressQuad: the address arithmetic, giving the taps' 32-bit offsets
-//     from one base and the weights;
+//     from one base and the weights (MakeLevelSetup the part that depends
+//     on the levels only, AddressQuadWith the quad's own);
 //  2. GatherQuad: the taps' DWORDs;
 //  3. BlendQuad: byte / 255 and the lerps, as channel registers.
 // Trilinear: level 0 in lanes 0-3 and level 1 in lanes 4-7 of every
@@ -135,25 +153,61 @@ struct QuadTaps {
     bool trilinear;
 };
 
-// False (nothing done): a case this form leaves to the SSE2 one (an address
-// mode other than WRAP and CLAMP, bilinear with different modes on u and v,
-// levels too far apart for 32-bit offsets). level1 and frac as in the
-// uniform plan: frac > 0 blends level1 in.
-SOFT9_AVX2_FUNCTION bool AddressQuad(const TextureView& view, const AddressMode address[2], unsigned level0,
-                                     unsigned level1, float frac, const float* u, const float* v, QuadTaps* q) {
+// The constants of a quad's address arithmetic, those of its levels (so
+// that a batch whose quads read the same levels works them out once).
+struct LevelSetup {
+    const uint8_t* base;
+    AxisPair x, y;  // trilinear: x (level a | level b), y likewise; bilinear: x is (width | height)
+    __m256i pitch, start;
+    AddressMode modeU, modeV;
+    bool trilinear;
+};
+
+// False: a case this form leaves to the SSE2 one (an address mode other
+// than WRAP and CLAMP, bilinear with different modes on u and v, levels
+// too far apart for 32-bit offsets). level1 and frac as in the uniform
+// plan: frac > 0 blends level1 in.
+SOFT9_AVX2_FUNCTION bool MakeLevelSetup(const TextureView& view, const AddressMode address[2], unsigned level0,
+                                        unsigned level1, float frac, LevelSetup* setup) {
     const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
     if (!vectorMode(address[0]) || !vectorMode(address[1])) return false;
     const TextureLevelView& a = view.levels[0][level0];
-    q->base = a.data;
-    const sample_soa::AxisCoord cu = sample_soa::ReduceAxis(address[0], u);
-    const sample_soa::AxisCoord cv = sample_soa::ReduceAxis(address[1], v);
+    setup->base = a.data;
+    setup->modeU = address[0];
+    setup->modeV = address[1];
+    const int wa = int(a.width > 1 ? a.width : 1), ha = int(a.height > 1 ? a.height : 1);
     if (!(frac > 0.0f)) {
         if (address[0] != address[1]) return false;
-        const int w = int(a.width > 1 ? a.width : 1), h = int(a.height > 1 ? a.height : 1);
-        const Taps xy = LinearTaps(cu.mode, Both(cu.reduced, cv.reduced), w, h);
+        setup->x = MakeAxisPair(address[0], wa, ha);
+        setup->pitch = _mm256_set1_epi32(int(a.rowPitch));
+        setup->trilinear = false;
+        return true;
+    }
+    const TextureLevelView& b = view.levels[0][level1];
+    // (As integers: the levels may be separate allocations.)
+    const ptrdiff_t distance = ptrdiff_t(reinterpret_cast<uintptr_t>(b.data) - reinterpret_cast<uintptr_t>(a.data));
+    if (!(distance > -(ptrdiff_t(1) << 30) && distance < (ptrdiff_t(1) << 30))) return false;
+    const int wb = int(b.width > 1 ? b.width : 1), hb = int(b.height > 1 ? b.height : 1);
+    setup->x = MakeAxisPair(address[0], wa, wb);
+    setup->y = MakeAxisPair(address[1], ha, hb);
+    setup->pitch = Pair(int(a.rowPitch), int(b.rowPitch));
+    setup->start = Pair(0, int(distance));
+    setup->trilinear = true;
+    return true;
+}
+
+// The quad's taps under its levels' setup; frac is the plan's (the weight
+// of level 1 where trilinear).
+SOFT9_AVX2_FUNCTION void AddressQuadWith(const LevelSetup& setup, float frac, const float* u, const float* v,
+                                         QuadTaps* q) {
+    q->base = setup.base;
+    const sample_soa::AxisCoord cu = sample_soa::ReduceAxis(setup.modeU, u);
+    const sample_soa::AxisCoord cv = sample_soa::ReduceAxis(setup.modeV, v);
+    if (!setup.trilinear) {
+        const Taps xy = LinearTaps(setup.x, Both(cu.reduced, cv.reduced));
         // Rows y0 (lanes 0-3) and y1 (lanes 4-7); x0 and x1 in both halves.
         const __m256i y = _mm256_permute2x128_si256(xy.i0, xy.i1, 0x31);
-        const __m256i rows = _mm256_mullo_epi32(y, _mm256_set1_epi32(int(a.rowPitch)));
+        const __m256i rows = _mm256_mullo_epi32(y, setup.pitch);
         const __m256i x0 = _mm256_permute2x128_si256(xy.i0, xy.i0, 0x00);
         const __m256i x1 = _mm256_permute2x128_si256(xy.i1, xy.i1, 0x00);
         q->offset[0] = _mm256_add_epi32(rows, _mm256_slli_epi32(x0, 2));
@@ -162,20 +216,12 @@ SOFT9_AVX2_FUNCTION bool AddressQuad(const TextureView& view, const AddressMode 
         q->fy = _mm256_permute2f128_ps(xy.frac, xy.frac, 0x11);
         q->mip = 0.0f;
         q->trilinear = false;
-        return true;
+        return;
     }
-    const TextureLevelView& b = view.levels[0][level1];
-    // (As integers: the levels may be separate allocations.)
-    const ptrdiff_t distance = ptrdiff_t(reinterpret_cast<uintptr_t>(b.data) - reinterpret_cast<uintptr_t>(a.data));
-    if (!(distance > -(ptrdiff_t(1) << 30) && distance < (ptrdiff_t(1) << 30))) return false;
-    const int wa = int(a.width > 1 ? a.width : 1), ha = int(a.height > 1 ? a.height : 1);
-    const int wb = int(b.width > 1 ? b.width : 1), hb = int(b.height > 1 ? b.height : 1);
-    const Taps x = LinearTaps(cu.mode, Both(cu.reduced, cu.reduced), wa, wb);
-    const Taps y = LinearTaps(cv.mode, Both(cv.reduced, cv.reduced), ha, hb);
-    const __m256i pitch = Pair(int(a.rowPitch), int(b.rowPitch));
-    const __m256i start = Pair(0, int(distance));
-    const __m256i row0 = _mm256_add_epi32(_mm256_mullo_epi32(y.i0, pitch), start);
-    const __m256i row1 = _mm256_add_epi32(_mm256_mullo_epi32(y.i1, pitch), start);
+    const Taps x = LinearTaps(setup.x, Both(cu.reduced, cu.reduced));
+    const Taps y = LinearTaps(setup.y, Both(cv.reduced, cv.reduced));
+    const __m256i row0 = _mm256_add_epi32(_mm256_mullo_epi32(y.i0, setup.pitch), setup.start);
+    const __m256i row1 = _mm256_add_epi32(_mm256_mullo_epi32(y.i1, setup.pitch), setup.start);
     const __m256i x0 = _mm256_slli_epi32(x.i0, 2), x1 = _mm256_slli_epi32(x.i1, 2);
     q->offset[0] = _mm256_add_epi32(row0, x0);
     q->offset[1] = _mm256_add_epi32(row0, x1);
@@ -185,6 +231,13 @@ SOFT9_AVX2_FUNCTION bool AddressQuad(const TextureView& view, const AddressMode 
     q->fy = y.frac;
     q->mip = frac;
     q->trilinear = true;
+}
+
+SOFT9_AVX2_FUNCTION bool AddressQuad(const TextureView& view, const AddressMode address[2], unsigned level0,
+                                     unsigned level1, float frac, const float* u, const float* v, QuadTaps* q) {
+    LevelSetup setup;
+    if (!MakeLevelSetup(view, address, level0, level1, frac, &setup)) return false;
+    AddressQuadWith(setup, frac, u, v, q);
     return true;
 }
 

@@ -712,12 +712,25 @@ __attribute__((target("avx2"))) uint32_t UniformBytesBatch(const SamplerSetup& s
                                                            const SampleBatchLanes& lanes) {
     sample_avx2::QuadTaps taps[kSampleBatchQuads];
     uint32_t done = 0;
+    // The level setup of the last plan seen (the quads of a batch mostly
+    // read the same levels).
+    sample_avx2::LevelSetup setup;
+    bool haveSetup = false, setupUsable = false;
+    unsigned setupLevel0 = 0, setupLevel1 = 0;
+    bool setupTrilinear = false;
     for (unsigned q = 0; q < quadCount; ++q) {
-        if (((quads >> q) & 1) && sample_avx2::AddressQuad(*s.texture, s.address, plans[q].level0, plans[q].level1,
-                                                           plans[q].frac, lanes.u + 4 * q, lanes.v + 4 * q,
-                                                           &taps[q])) {
-            done |= 1u << q;
+        if (!((quads >> q) & 1)) continue;
+        const UniformPlan& plan = plans[q];
+        const bool trilinear = plan.frac > 0.0f;
+        if (!haveSetup || plan.level0 != setupLevel0 || trilinear != setupTrilinear ||
+            (trilinear && plan.level1 != setupLevel1)) {
+            setupUsable = sample_avx2::MakeLevelSetup(*s.texture, s.address, plan.level0, plan.level1, plan.frac, &setup);
+            haveSetup = true;
+            setupLevel0 = plan.level0, setupLevel1 = plan.level1, setupTrilinear = trilinear;
         }
+        if (!setupUsable) continue;
+        sample_avx2::AddressQuadWith(setup, plan.frac, lanes.u + 4 * q, lanes.v + 4 * q, &taps[q]);
+        done |= 1u << q;
     }
     __m256i texels[kSampleBatchQuads][4];
     for (unsigned q = 0; q < quadCount; ++q) {
