@@ -26,6 +26,13 @@ bool Interpreter::Arithmetic(const IrOp& op, const Sources& s, LaneVec4& r, unsi
         for (unsigned l = 0; l < N; ++l) v[l] = f(x[l]);
         Replicate(r, v);
     };
+    // The 16-lane forms of shader_math_exp_log.h (the JIT's thunks call the
+    // same functions).
+    const auto lanes = [&](auto f) {
+        float v[N];
+        f(Scalar(s[0]), v);
+        Replicate(r, v);
+    };
     switch (op.opcode) {
     case D3DSIO_MOV: case D3DSIO_MOVA:
         r = s[0];
@@ -86,41 +93,48 @@ bool Interpreter::Arithmetic(const IrOp& op, const Sources& s, LaneVec4& r, unsi
     }
     case D3DSIO_RCP: scalar(sm::Rcp); return true;
     case D3DSIO_RSQ: scalar(sm::Rsq); return true;
-    case D3DSIO_LOG: case D3DSIO_LOGP: scalar(sm::Log2); return true;
-    case D3DSIO_EXP: scalar(sm::Exp2); return true;
+    case D3DSIO_LOG: case D3DSIO_LOGP: lanes(sm::Log2Lanes); return true;
+    case D3DSIO_EXP: lanes(sm::Exp2Lanes); return true;
     case D3DSIO_EXPP:
         if (p_.io.version.major < 2 && !p_.io.version.pixel) {
             // vs_1_1: (2^floor(v), v - floor(v), 2^v, 1).
             const float* x = Scalar(s[0]);
+            float f[N];
             for (unsigned l = 0; l < N; ++l) {
-                const float f = std::floor(x[l]);
-                r.c[0][l] = std::exp2(f);
-                r.c[1][l] = x[l] - f;
-                r.c[2][l] = std::exp2(x[l]);
+                f[l] = std::floor(x[l]);
+                r.c[1][l] = x[l] - f[l];
                 r.c[3][l] = 1.0f;
             }
+            sm::Exp2Lanes(f, r.c[0]);
+            sm::Exp2Lanes(x, r.c[2]);
         } else {
-            scalar(sm::Exp2);
+            lanes(sm::Exp2Lanes);
         }
         return true;
     case D3DSIO_POW: {
         float v[N];
         const float* x = Scalar(s[0]);
         const float* y = Scalar(s[1]);
-        for (unsigned l = 0; l < N; ++l) v[l] = sm::Pow(x[l], y[l]);
+        sm::PowLanes(x, y, v);
         Replicate(r, v);
         return true;
     }
-    case D3DSIO_LIT:
+    case D3DSIO_LIT: {
+        // y^power for every lane (|y|^power: the same where y > 0, the only
+        // lanes that keep it).
+        float power[N], specular[N];
+        for (unsigned l = 0; l < N; ++l)
+            power[l] = std::min(sm::kLitMaxPower, std::max(-sm::kLitMaxPower, s[0].c[3][l]));
+        sm::PowLanes(s[0].c[1], power, specular);
         for (unsigned l = 0; l < N; ++l) {
             const float x = s[0].c[0][l], y = s[0].c[1][l];
-            const float power = std::min(sm::kLitMaxPower, std::max(-sm::kLitMaxPower, s[0].c[3][l]));
             r.c[0][l] = 1.0f;
             r.c[1][l] = x > 0.0f ? x : 0.0f;
-            r.c[2][l] = x > 0.0f && y > 0.0f ? std::pow(y, power) : 0.0f;
+            r.c[2][l] = x > 0.0f && y > 0.0f ? specular[l] : 0.0f;
             r.c[3][l] = 1.0f;
         }
         return true;
+    }
     case D3DSIO_DST:  // (1, src0.y * src1.y, src0.z, src1.w)
         for (unsigned l = 0; l < N; ++l) {
             r.c[0][l] = 1.0f;

@@ -1,6 +1,7 @@
 // The thunks compiled routines call (shader_jit_thunks.h). Each is the
 // interpreter's own code over the 16 lanes: SampleShaderLanes for the
-// texture reads, shader_math for the library maths.
+// texture reads, shader_math for the maths (the 16-lane forms of
+// shader_math_exp_log.h for log / exp / pow).
 #include "core/shader/shader_jit_thunks.h"
 
 #include "core/shader/shader_math.h"
@@ -39,21 +40,14 @@ void soft9_jit_constant_relative(const soft9::ShaderJitArgs* args, uint32_t inde
     }
 }
 
-void soft9_jit_log2(float* v) {
-    for (unsigned l = 0; l < soft9::kShaderLanes; ++l) v[l] = soft9::shader_math::Log2(v[l]);
-}
+void soft9_jit_log2(float* v) { soft9::shader_math::Log2Lanes(v, v); }
 
-void soft9_jit_exp2(float* v) {
-    for (unsigned l = 0; l < soft9::kShaderLanes; ++l) v[l] = soft9::shader_math::Exp2(v[l]);
-}
+void soft9_jit_exp2(float* v) { soft9::shader_math::Exp2Lanes(v, v); }
 
-void soft9_jit_pow(float* x, const float* y) {
-    for (unsigned l = 0; l < soft9::kShaderLanes; ++l) x[l] = soft9::shader_math::Pow(x[l], y[l]);
-}
+void soft9_jit_pow(float* x, const float* y) { soft9::shader_math::PowLanes(x, y, x); }
 
-void soft9_jit_lit_pow(float* y, const float* power) {
-    for (unsigned l = 0; l < soft9::kShaderLanes; ++l) y[l] = std::pow(y[l], power[l]);
-}
+// |y|^power, as the interpreter's lit (the routine keeps it where y > 0).
+void soft9_jit_lit_pow(float* y, const float* power) { soft9::shader_math::PowLanes(y, power, y); }
 
 void soft9_jit_sincos(const float* x, float* cosine, float* sine) {
     for (unsigned l = 0; l < soft9::kShaderLanes; ++l) {

@@ -1,7 +1,7 @@
 // The C++ functions compiled routines call (shader_jit.h): sampling through
-// core/texture/sample_quad.h as Interpreter::Sample does, and the library
-// maths the interpreter applies lane by lane (shader_math.h), so that both
-// paths give the same bits. Each works on 16 lanes in memory the routine
+// core/texture/sample_quad.h as Interpreter::Sample does, and the maths
+// the interpreter applies (shader_math.h, shader_math_exp_log.h's 16-lane
+// forms), so that both paths give the same bits. Each works on 16 lanes in memory the routine
 // owns. extern "C": the runtime defines their addresses to the JIT under
 // these names.
 #pragma once
@@ -19,10 +19,10 @@ void soft9_jit_sample(const soft9::ShaderJitArgs* args, uint32_t stage, uint32_t
 // reads it: out [4][16], unswizzled; outside the constant file (0, 0, 0, 0).
 void soft9_jit_constant_relative(const soft9::ShaderJitArgs* args, uint32_t index, const int32_t* offsets,
                                  float* out);
-void soft9_jit_log2(float* v);                  // in place: shader_math::Log2
-void soft9_jit_exp2(float* v);                  // in place: shader_math::Exp2
-void soft9_jit_pow(float* x, const float* y);   // x = shader_math::Pow(x, y)
-void soft9_jit_lit_pow(float* y, const float* power);  // y = std::pow(y, power) (lit: no |y|)
+void soft9_jit_log2(float* v);                  // in place: shader_math::Log2Lanes
+void soft9_jit_exp2(float* v);                  // in place: shader_math::Exp2Lanes
+void soft9_jit_pow(float* x, const float* y);   // x = shader_math::PowLanes(x, y)
+void soft9_jit_lit_pow(float* y, const float* power);  // y = PowLanes(y, power) (used where y > 0)
 void soft9_jit_sincos(const float* x, float* cosine, float* sine);  // std::cos, std::sin
 
 }  // extern "C"

@@ -5,6 +5,8 @@
 
 #include <d3d9.h>
 
+#include "core/shader/shader_math_exp_log.h"
+
 #include <cfloat>
 #include <cmath>
 #include <limits>
@@ -28,18 +30,9 @@ inline float Rsq(float x) {
     return v == 1.0f ? 1.0f : 1.0f / std::sqrt(v);
 }
 
-// log / logp: log2(|x|); 0 gives -FLT_MAX (the reference pages say
-// -FLT_MAX, not -infinity).
-inline float Log2(float x) {
-    const float v = std::fabs(x);
-    return v != 0.0f ? std::log2(v) : -FLT_MAX;
-}
-
-// exp / expp (2.0+): 2^x.
-inline float Exp2(float x) { return std::exp2(x); }
-
-// pow: |x|^y.
-inline float Pow(float x, float y) { return std::pow(std::fabs(x), y); }
+// log / logp (log2(|x|), 0 gives -FLT_MAX: the reference pages say -FLT_MAX,
+// not -infinity), exp / expp (2.0+: 2^x) and pow (|x|^y): soft9's own
+// functions, shader_math_exp_log.h (scalar and 16-lane forms).
 
 // frc: x - floor(x), in [0, 1).
 inline float Frac(float x) { return x - std::floor(x); }
