@@ -39,6 +39,11 @@ static_assert(sizeof(QuadColor) == 16 * sizeof(float) && offsetof(QuadColor, a) 
 
 }  // namespace
 
+// Per batch of up to 4 quads: the inputs' declared components gathered
+// into the lanes, the shader run, its outputs scattered back to the quads.
+// Everything the loops read is loaded into locals first: the copies go
+// through memcpy, which may alias anything, so the compiler would reload
+// the setup's and the interface's fields after every one otherwise.
 void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* quads, const int32_t* quadX,
                          const int32_t* quadY, unsigned count, bool counterClockwise, unsigned targetCount,
                          QuadFragments* fragments) {
@@ -53,28 +58,47 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
     count = std::min(count, 4u);
     // Lanes of absent quads repeat the last quad (run, never read).
     const unsigned source[4] = {0, std::min(1u, count - 1), std::min(2u, count - 1), count - 1};
+    const QuadInterpolants* const from[4] = {&quads[source[0]], &quads[source[1]], &quads[source[2]],
+                                             &quads[source[3]]};
+    // Only the components an input declares: the interpreter and the JIT
+    // read no others of ShaderBatch::inputs (ShaderIoSlot::mask).
+    const int8_t* const varyings = setup.inputVaryings.data();
+    const ShaderIoSlot* const declared = io.inputs.data();
+    LaneVec4* const in = inputs.data();
     for (size_t i = 0; i < inputCount; ++i) {
-        const int8_t slot = setup.inputVaryings[i];
-        LaneVec4& r = inputs[i];
+        const int slot = varyings[i];
+        const unsigned mask = declared[i].mask;
+        LaneVec4& r = in[i];
         if (slot < 0) {
-            std::memset(&r, 0, sizeof r);
+            for (unsigned c = 0; c < 4; ++c) {
+                if (mask & (1u << c)) std::memset(r.c[c], 0, sizeof r.c[c]);
+            }
             continue;
         }
-        for (unsigned q = 0; q < 4; ++q) {
-            const float(*in)[4] = &quads[source[q]].varying[slot * 4];
-            std::memcpy(&r.c[0][q * 4], in[0], 4 * sizeof(float));
-            std::memcpy(&r.c[1][q * 4], in[1], 4 * sizeof(float));
-            std::memcpy(&r.c[2][q * 4], in[2], 4 * sizeof(float));
-            std::memcpy(&r.c[3][q * 4], in[3], 4 * sizeof(float));
+        const float(*const q0)[4] = &from[0]->varying[size_t(slot) * 4];
+        const float(*const q1)[4] = &from[1]->varying[size_t(slot) * 4];
+        const float(*const q2)[4] = &from[2]->varying[size_t(slot) * 4];
+        const float(*const q3)[4] = &from[3]->varying[size_t(slot) * 4];
+#if defined(__GNUC__)
+#pragma GCC unroll 4
+#endif
+        for (unsigned c = 0; c < 4; ++c) {
+            if (!(mask & (1u << c))) continue;
+            std::memcpy(&r.c[c][0], q0[c], 4 * sizeof(float));
+            std::memcpy(&r.c[c][4], q1[c], 4 * sizeof(float));
+            std::memcpy(&r.c[c][8], q2[c], 4 * sizeof(float));
+            std::memcpy(&r.c[c][12], q3[c], 4 * sizeof(float));
         }
     }
     ShaderBatch& b = scratch->batch;
-    b.inputs = inputs.data();
+    b.inputs = in;
     b.outputs = nullptr;
+    const bool writesDepth = io.writesDepth;
+    const unsigned colorOutputs = io.colorOutputs;
     // The interpolated z is oDepth's starting value, which leaves the shader
     // only where it writes depth (the interpreter's and the JIT's outputs).
-    if (io.writesDepth) {
-        for (unsigned q = 0; q < 4; ++q) std::memcpy(&b.depth[q * 4], quads[source[q]].z, 4 * sizeof(float));
+    if (writesDepth) {
+        for (unsigned q = 0; q < 4; ++q) std::memcpy(&b.depth[q * 4], from[q]->z, 4 * sizeof(float));
     }
     // vPos and vFace only for programs that read them (the lane registers
     // that hold them are read by nothing otherwise).
@@ -89,20 +113,25 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
     if (io.readsFace) std::fill(b.face, b.face + kShaderLanes, frontFacing ? 1.0f : -1.0f);
     // The run fills the targets the shader writes; below, the others read
     // oC0, which reads 0 when the shader does not write it either.
-    if (!(io.colorOutputs & 1u)) std::memset(&b.color[0], 0, sizeof b.color[0]);
+    if (!(colorOutputs & 1u)) std::memset(&b.color[0], 0, sizeof b.color[0]);
     b.laneMask = count >= 4 ? 0xFFFFu : (1u << (4 * count)) - 1u;
     b.killed = 0;
     RunShader(*setup.program, setup.constants, setup.samplers, &b);
 
-    const unsigned targets = std::max(1u, targetCount);
-    for (unsigned q = 0; q < count; ++q) {
-        QuadFragments& f = fragments[q];
-        f.coverage &= ~QuadMask((b.killed >> (4 * q)) & 0xFu);
-        for (unsigned t = 0; t < targets; ++t) {
-            const LaneVec4& color = b.color[((io.colorOutputs >> t) & 1u) ? t : 0];
+    const unsigned targets = std::min(std::max(1u, targetCount), 4u);
+    const bool saturate = setup.saturateColor;
+    const uint32_t killed = b.killed;
+    if (killed) {
+        for (unsigned q = 0; q < count; ++q) fragments[q].coverage &= ~QuadMask((killed >> (4 * q)) & 0xFu);
+    }
+    // Target t reads oC<t> where the shader writes it, else oC0 (target 0
+    // reads oC0 either way).
+    for (unsigned t = 0; t < targets; ++t) {
+        const LaneVec4& color = b.color[((colorOutputs >> t) & 1u) ? t : 0];
+        for (unsigned q = 0; q < count; ++q) {
             // Channel c of quad q is 4 contiguous floats in both.
-            char* const out = reinterpret_cast<char*>(&f.color[t]);
-            if (setup.saturateColor) {
+            char* const out = reinterpret_cast<char*>(&fragments[q].color[t]);
+            if (saturate) {
                 for (unsigned c = 0; c < 4; ++c) {
                     float v[4];
                     for (unsigned p = 0; p < 4; ++p) v[p] = std::clamp(color.c[c][q * 4 + p], 0.0f, 1.0f);
@@ -115,8 +144,10 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
                 std::memcpy(out + 3 * 4 * sizeof(float), &color.c[3][q * 4], 4 * sizeof(float));
             }
         }
-        if (io.writesDepth) {
-            for (unsigned p = 0; p < 4; ++p) f.z[p] = std::clamp(b.depth[q * 4 + p], 0.0f, 1.0f);
+    }
+    if (writesDepth) {
+        for (unsigned q = 0; q < count; ++q) {
+            for (unsigned p = 0; p < 4; ++p) fragments[q].z[p] = std::clamp(b.depth[q * 4 + p], 0.0f, 1.0f);
         }
     }
 }

@@ -107,21 +107,32 @@ bool RunShaderJit(const ShaderJitRoutine& routine, const ShaderProgramData& p, c
     constexpr size_t kLocalRows = 64;
     float local[kLocalRows][4];
     std::vector<float> heap;
-    const size_t rows = routine.constants.size();
-    float* table = &local[0][0];
-    if (rows > kLocalRows) {
+    const auto scratch = [&](size_t rows) {
+        if (rows <= kLocalRows) return &local[0][0];
         heap.resize(rows * 4);
-        table = heap.data();
-    }
+        return heap.data();
+    };
     static const int zero[4] = {0, 0, 0, 0};
-    if (routine.floatRowsOnly && k.f && routine.floatIndexEnd <= k.fCount) {
-        // The loop below with every row in the file's range.
-        for (size_t r = 0; r < rows; ++r)
-            std::memcpy(table + 4 * r, k.f[routine.constants[r].index], 4 * sizeof(float));
+    const float* table = &local[0][0];
+    if (routine.floatRowsOnly) {
+        // Indexed by c#: the file itself where it holds every c# read, else
+        // those rows copied (0 past the file's end).
+        if (k.f && routine.floatIndexEnd <= k.fCount) {
+            table = &k.f[0][0];
+        } else {
+            float* rows = scratch(routine.floatIndexEnd);
+            for (const ShaderJitConstant& c : routine.constants) {
+                float* out = rows + 4 * size_t(c.index);
+                if (k.f && c.index < k.fCount) std::memcpy(out, k.f[c.index], 4 * sizeof(float));
+                else std::memset(out, 0, 4 * sizeof(float));
+            }
+            table = rows;
+        }
     } else {
-        for (size_t r = 0; r < rows; ++r) {
+        float* rows = scratch(routine.constants.size());
+        for (size_t r = 0; r < routine.constants.size(); ++r) {
             const ShaderJitConstant& c = routine.constants[r];
-            float* out = table + 4 * r;
+            float* out = rows + 4 * r;
             const unsigned n = c.index;
             switch (c.kind) {
             case ShaderJitConstant::Float:
@@ -140,6 +151,7 @@ bool RunShaderJit(const ShaderJitRoutine& routine, const ShaderProgramData& p, c
             }
             }
         }
+        table = rows;
     }
     ShaderJitArgs args;
     args.inputs = batch->inputs;

@@ -56,8 +56,10 @@ public:
     ShaderJitEntry entry = nullptr;
     std::vector<ShaderJitConstant> constants;
     // Of `constants`: whether every row is a float constant, and one past
-    // the highest index: a file that holds that many fills the table with
-    // plain row copies (RunShaderJit's common case, once per batch).
+    // the highest index. Float rows only: the routine reads c[n] at row n
+    // of the table (not at its row in `constants`), so a file that holds
+    // floatIndexEnd rows is the table itself (RunShaderJit's common case:
+    // nothing copied per batch).
     bool floatRowsOnly = true;
     unsigned floatIndexEnd = 0;
 };

@@ -139,6 +139,7 @@ private:
     llvm::Value* table_ = nullptr;
     llvm::AllocaInst *coords_ = nullptr, *extra_ = nullptr, *result_ = nullptr;
     std::vector<Vec4> regs_;
+    bool floatOnly_ = true;  // no i# / b# source: the table is indexed by c# (ShaderJitRoutine::floatRowsOnly)
     Vec4 a0_;  // <16 x i32> per component, 0 until written
     llvm::AllocaInst* offsets_ = nullptr;  // [16 x i32] for the relative thunk
 };
@@ -178,7 +179,10 @@ llvm::Value* Translator::ConstantComponent(const IrSource& s, unsigned c) {
     size_t row = 0;
     while (row < constants_.size() && !(constants_[row].kind == k.kind && constants_[row].index == k.index)) ++row;
     if (row == constants_.size()) constants_.push_back(k);
-    llvm::Value* scalar = b_.CreateAlignedLoad(f32_, BytePointer(table_, (row * 4 + c) * sizeof(float)), llvm::MaybeAlign(4));
+    // Float constants only: the table is laid out as the constant file
+    // (c[n] at row n), so that RunShaderJit can hand over the file itself.
+    const size_t at = floatOnly_ ? size_t(s.index) : row;
+    llvm::Value* scalar = b_.CreateAlignedLoad(f32_, BytePointer(table_, (at * 4 + c) * sizeof(float)), llvm::MaybeAlign(4));
     return b_.CreateVectorSplat(kShaderLanes, scalar);
 }
 
@@ -494,6 +498,15 @@ bool Translator::Run(const std::string& name, std::string* error) {
     exec_ = b_.CreateAlignedLoad(i32_, BytePointer(args_, offsetof(ShaderJitArgs, exec)), llvm::MaybeAlign(4));
     killed_ = llvm::Constant::getNullValue(mask16_);
     regs_.assign(p_.laneRegisters, Vec4{nullptr, nullptr, nullptr, nullptr});
+    for (const IrOp& op : p_.ops) {
+        if (op.opcode == D3DSIO_NOP || op.opcode == D3DSIO_DCL || op.opcode == D3DSIO_DEF ||
+            op.opcode == D3DSIO_DEFI || op.opcode == D3DSIO_DEFB)
+            continue;  // not translated (below)
+        for (unsigned i = 0; i < op.sourceCount && i < 5; ++i) {
+            if (op.src[i].kind == IrSourceKind::IntConstant || op.src[i].kind == IrSourceKind::BoolConstant)
+                floatOnly_ = false;
+        }
+    }
 
     for (const IrOp& op : p_.ops) {
         switch (op.opcode) {
@@ -544,6 +557,16 @@ bool Translator::Run(const std::string& name, std::string* error) {
     llvm::Value* killed = b_.CreateAnd(b_.CreateZExt(b_.CreateBitCast(killed_, i16_), i32_), exec_);
     b_.CreateAlignedStore(killed, BytePointer(args_, offsetof(ShaderJitArgs, killed)), llvm::MaybeAlign(4));
     b_.CreateRetVoid();
+
+    // The runtime tells the table's layout from the rows (floatRowsOnly):
+    // they must say what the loads above assumed.
+    bool floatRows = true;
+    for (const ShaderJitConstant& k : constants_) floatRows = floatRows && k.kind == ShaderJitConstant::Float;
+    if (floatOnly_ && !floatRows) {
+        *error = "an i# / b# row in a table indexed by c#";
+        return false;
+    }
+    if (!floatOnly_ && floatRows) constants_.push_back({ShaderJitConstant::Int, 0});
 
     std::string message;
     llvm::raw_string_ostream stream(message);
