@@ -137,8 +137,10 @@ std::string Bits(const float* f, size_t n) {
 
 // Runs `program` over `batches` random batches through both paths and
 // compares their outputs byte for byte.
+// `fileRows`: how many c# the device's file holds (its default, 32, holds
+// every one the programs read); 0: no file at all.
 void ExpectSamePaths(const std::shared_ptr<const ShaderProgram>& program, const SamplerSetup* const* samplers,
-                     bool coordinates = false, unsigned batches = 24) {
+                     bool coordinates = false, unsigned batches = 24, unsigned fileRows = 32) {
     ASSERT_TRUE(program);
     if (!ShaderJitBuiltIn()) GTEST_SKIP() << "built without the shader JIT";
     std::mt19937 rng(1234);
@@ -146,7 +148,9 @@ void ExpectSamePaths(const std::shared_ptr<const ShaderProgram>& program, const 
     for (unsigned n = 0; n < batches; ++n) {
         const uint32_t mask = masks[n % 4 == 3 ? 1 + (n / 4) % 3 : 0];
         Inputs in = RandomInputs(*program, rng, coordinates, mask);
-        const ShaderConstants k = ConstantsOf(in);
+        ShaderConstants k = ConstantsOf(in);
+        k.fCount = fileRows;
+        if (!fileRows) k.f = nullptr;
         ShaderBatch interpreted = in.batch, jitted = in.batch;
         interpreted.inputs = jitted.inputs = in.registers.data();
         RunShaderInterpreted(*program, k, samplers, &interpreted);
@@ -280,6 +284,34 @@ TEST(ShaderJitTest, Ps30ModifiersDerivativesAndSystemValues) {
                                   "mad_sat r1, v1, c0, -v2_abs\n"
                                   "min r2, v0.x, c21\n"
                                   "max r3, v2, c21.w\n")), nullptr);
+}
+
+// c# past the end of the device's file (or with no file) read 0 in both
+// paths: the JIT's table of float constants, indexed by c#, is then built
+// per batch instead of being the file itself.
+TEST(ShaderJitTest, FloatConstantsPastTheFileReadZero) {
+    const auto program = Assemble(Ps20("add r0, t0, c5\n"
+                                       "mul r1, t1, c31\n"
+                                       "mad r2, t0, c0, c20\n"
+                                       "mov r3, c3\n"));
+    ExpectSamePaths(program, nullptr, false, 8, 32);
+    ExpectSamePaths(program, nullptr, false, 8, 4);
+    ExpectSamePaths(program, nullptr, false, 8, 0);
+    // r3 = c3 lies inside a 4-row file, r1 = t1 * c31 = t1 * 0 outside it.
+    if (!ShaderJitBuiltIn()) return;
+    std::mt19937 rng(99);
+    Inputs in = RandomInputs(*program, rng, false, 0xFFFFu);
+    ShaderConstants k = ConstantsOf(in);
+    k.fCount = 4;
+    ShaderBatch b = in.batch;
+    b.inputs = in.registers.data();
+    ASSERT_TRUE(RunShaderJitted(*program, k, nullptr, &b));
+    for (unsigned l = 0; l < kShaderLanes; ++l) {
+        EXPECT_EQ(b.color[3].c[1][l], in.constants[3][1]) << l;
+        if (std::isfinite(in.registers[1].c[2][l])) {
+            EXPECT_EQ(b.color[1].c[2][l], 0.0f) << l;
+        }
+    }
 }
 
 TEST(ShaderJitTest, IntegerAndBooleanConstantsAsSources) {
