@@ -1,9 +1,10 @@
 // The C++ functions compiled routines call (shader_jit.h): sampling through
-// core/texture/sample_quad.h as Interpreter::Sample does, and the maths
-// the interpreter applies (shader_math.h, shader_math_exp_log.h's 16-lane
-// forms), so that both paths give the same bits. Each works on 16 lanes in memory the routine
-// owns. extern "C": the runtime defines their addresses to the JIT under
-// these names.
+// core/texture/sample_quad.h as Interpreter::Sample does, and the maths the
+// interpreter applies (shader_math.h; log / exp / pow through the 16-lane
+// forms of shader_math_exp_log.h, as the interpreter calls them), so that
+// both paths give the same bits. Each works on 16 lanes in memory the
+// routine owns. extern "C": the runtime defines their addresses to the JIT
+// under these names.
 #pragma once
 
 #include "core/shader/shader_jit.h"
