@@ -331,7 +331,10 @@ SOFT9_AVX2_INLINE Doubles4x2 Widen(__m256 v) {
 }  // namespace
 
 bool Avx2Available() {
-    static const bool available = __builtin_cpu_supports("avx2");
+    static const bool available = [] {
+        __builtin_cpu_init();  // in case this runs before libgcc's constructor did
+        return __builtin_cpu_supports("avx2") != 0;
+    }();
     return available;
 }
 
