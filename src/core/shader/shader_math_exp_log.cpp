@@ -25,6 +25,15 @@
 // rounding of the logarithm in it), and the special cases of the header.
 #include "core/shader/shader_math_exp_log.h"
 
+// No contraction of a product and a sum into an FMA, whatever the build's
+// target flags (-mfma, -march=native): the forms must round each step, as
+// the scalar definition does.
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off")
+#endif
+
 #include <cfloat>
 #include <cstdint>
 #include <cstring>
