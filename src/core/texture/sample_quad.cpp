@@ -763,7 +763,7 @@ void SampleUniformBatch2D(const SamplerSetup& s, unsigned quadCount, uint32_t qu
         }
     }
 #endif
-    for (unsigned q = 0; q < quadCount; ++q) {
+    for (unsigned q = 0; quads != 0 && q < quadCount; ++q) {
         if ((quads >> q) & 1) {
             SampleUniform2DSse2<Fetcher>(s, plans[q], lanes.u + 4 * q, lanes.v + 4 * q, nullptr,
                                          lanes.out + q * lanes.quadStride, lanes.channelStride);
@@ -893,7 +893,8 @@ void SampleQuadChannelsImpl(const SamplerSetup& s, const float* u, const float* 
 template <class Fetcher, TextureType Type>
 void SampleQuadsChannelsImpl(const SamplerSetup& s, unsigned quadCount, uint32_t quadMask, LodInput lodInput,
                              const SampleBatchLanes& lanes) {
-    quadMask &= (1u << quadCount) - 1;
+    const uint32_t all = (1u << quadCount) - 1;
+    quadMask &= all;
     uint32_t rest = quadMask;
 #if SOFT9_SAMPLE_SIMD
     if constexpr (Type == TextureType::Texture2D) {
@@ -905,6 +906,7 @@ void SampleQuadsChannelsImpl(const SamplerSetup& s, unsigned quadCount, uint32_t
         }
     }
 #endif
+    if (rest == 0 && quadMask == all) return;  // (the common case: every quad sampled above)
     for (unsigned q = 0; q < quadCount; ++q) {
         float* out = lanes.out + q * lanes.quadStride;
         if ((rest >> q) & 1) {
