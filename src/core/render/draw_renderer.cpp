@@ -223,10 +223,12 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
         triangle.primitive = primitive;
         const uint32_t index = uint32_t(piece->triangleCount++);
         piece->area += uint64_t(box.x1 - box.x0) * uint64_t(box.y1 - box.y0);
-        const unsigned c0 = unsigned((box.x0 - grid.x0) / kRenderTileSize);
-        const unsigned c1 = unsigned((box.x1 - 1 - grid.x0) / kRenderTileSize);
-        const unsigned r0 = unsigned((box.y0 - grid.y0) / kRenderTileSize);
-        const unsigned r1 = unsigned((box.y1 - 1 - grid.y0) / kRenderTileSize);
+        // The box lies in the clip rectangle, so at or right of and below the
+        // grid's origin: unsigned quotients (shifts) are the tile numbers.
+        const unsigned c0 = unsigned(box.x0 - grid.x0) / unsigned(kRenderTileSize);
+        const unsigned c1 = unsigned(box.x1 - 1 - grid.x0) / unsigned(kRenderTileSize);
+        const unsigned r0 = unsigned(box.y0 - grid.y0) / unsigned(kRenderTileSize);
+        const unsigned r1 = unsigned(box.y1 - 1 - grid.y0) / unsigned(kRenderTileSize);
         for (unsigned r = r0; r <= r1; ++r) {
             for (unsigned c = c0; c <= c1; ++c) {
                 const unsigned tile = r * grid.columns + c;
