@@ -205,9 +205,88 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
     const __m128 minimumWeight = _mm_set1_ps(planes.minimumWeight), one = _mm_set1_ps(1.0f);
     const unsigned stageCount = cascade.count();
     float* const current = registers.current.r;
-    // u, v, w of the stage sampling (w only for cube and volume textures).
-    alignas(16) float coordinates[3][4] = {};
+    // The quads of one row are shaded in batches of up to kSampleBatchQuads:
+    // their coordinates first, then each stage's texels for the whole batch
+    // (SampleQuadsChannels overlaps the quads' address arithmetic and
+    // gathers), then per quad the cascade and the merge, in quad order.
+    // A batch stays within a row, so the row state of the planes is the
+    // batch's. Each quad gets the bits of the one-quad sampling.
+    struct PendingQuad {
+        const RasterQuad* quad;
+        QuadMask live;
+        __m128 x, inverseQ;
+    };
+    PendingQuad pending[kSampleBatchQuads];
+    // u, v, w (w only for cube and volume textures) of quad k's lanes at
+    // [4 * k], per stage; the texels per stage and quad.
+    alignas(16) float coordinates[kTextureStageCount][3][4 * kSampleBatchQuads];
+    alignas(16) StageColors texels[kTextureStageCount][kSampleBatchQuads];
+    unsigned pendingCount = 0;
     uint64_t passed = 0;
+    const auto shadePending = [&]() {
+        for (unsigned i = 0; i < stageCount; ++i) {
+            const FillStage& stage = cascade.stage(i);
+            if (!stage.sampler) continue;
+            SampleBatchLanes lanes;
+            lanes.u = coordinates[i][0];
+            lanes.v = coordinates[i][1];
+            lanes.w = stage.coordinateCount == 3 ? coordinates[i][2] : nullptr;
+            lanes.out = texels[i][0].r;
+            lanes.channelStride = kTextureStageLanes;
+            lanes.quadStride = sizeof(StageColors) / sizeof(float);
+            SampleQuadsChannels(*stage.sampler, pendingCount, (1u << pendingCount) - 1, LodInput::Implicit, lanes);
+        }
+        for (unsigned k = 0; k < pendingCount; ++k) {
+            const PendingQuad& p = pending[k];
+            const __m128 x = p.x, inverseQ = p.inverseQ;
+            const auto interpolate = [&](const FillPlaneLanes& lanes) {
+                const __m128 value = lanes.At(x);
+                if constexpr (UnitWeight) return value;
+                return _mm_mul_ps(value, inverseQ);
+            };
+            alignas(16) float depth[kQuadPixels];
+            __m128 zx = _mm_setzero_ps();
+            if (readsZ) {
+                zx = z.At(x);
+                _mm_store_ps(depth, zx);
+            }
+            if (fill.diffuse) {
+                // Saturated as ColorsFromVarying does.
+                _mm_store_ps(registers.diffuse.r, SaturateLanes(interpolate(fill.lanes[0])));
+                _mm_store_ps(registers.diffuse.g, SaturateLanes(interpolate(fill.lanes[1])));
+                _mm_store_ps(registers.diffuse.b, SaturateLanes(interpolate(fill.lanes[2])));
+                _mm_store_ps(registers.diffuse.a, SaturateLanes(interpolate(fill.lanes[3])));
+            }
+            for (unsigned i = 0; i < stageCount; ++i) {
+                const FillStage& stage = cascade.stage(i);
+                if (stage.sampler) registers.texel = texels[i][k];
+                RunFillOperations(stage, current);
+            }
+            __m128 cr = _mm_load_ps(registers.current.r), cg = _mm_load_ps(registers.current.g);
+            __m128 cb = _mm_load_ps(registers.current.b);
+            if constexpr (Extras) {
+                if (fill.specular) {
+                    // AddSpecularColor after the cascade, the specular color
+                    // saturated as ColorsFromVarying does.
+                    if (specularPlanes) {
+                        AddFillSpecular(SaturateLanes(interpolate(fill.specularLanes[0])),
+                                        SaturateLanes(interpolate(fill.specularLanes[1])),
+                                        SaturateLanes(interpolate(fill.specularLanes[2])), cr, cg, cb);
+                    } else {
+                        AddFillSpecular(fill.specularConstant[0], fill.specularConstant[1],
+                                        fill.specularConstant[2], cr, cg, cb);
+                    }
+                }
+                if (fogOn) fog.Apply<UnitWeight>(x, zx, inverseQ, cr, cg, cb);
+            }
+            // The merger's saturation of the color.
+            const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests, AlphaOne>(
+                setup.merger, primitive, unsigned(p.quad->x), unsigned(p.quad->y), p.live, depth, SaturateLanes(cr),
+                SaturateLanes(cg), SaturateLanes(cb), SaturateLanes(_mm_load_ps(registers.current.a)));
+            if (counting) passed += unsigned(__builtin_popcount(written));
+        }
+        pendingCount = 0;
+    };
     bool haveRow = false;
     int32_t rowY = 0;
     for (unsigned q = 0; q < count; ++q) {
@@ -215,6 +294,7 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
         const QuadMask live = quad.coverage & kFullQuad;
         if (!live) continue;
         if (!haveRow || quad.y != rowY) {
+            if (pendingCount) shadePending();
             haveRow = true;
             rowY = quad.y;
             const __m128 y = FillPixelY(quad.y, planes.originY);
@@ -234,64 +314,26 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
                 if (fogOn) fill.fog.Row(y);
             }
         }
-        const __m128 x = FillPixelX(quad.x, planes.originX);
-        alignas(16) float depth[kQuadPixels];
-        __m128 zx = _mm_setzero_ps();
-        if (readsZ) {
-            zx = z.At(x);
-            _mm_store_ps(depth, zx);
-        }
+        PendingQuad& p = pending[pendingCount];
+        p.quad = &quad;
+        p.live = live;
+        p.x = FillPixelX(quad.x, planes.originX);
         // InterpolatePerspective: q clamped to minimumWeight (MAXPS(q, min)),
         // then v * (1 / q).
-        __m128 inverseQ = one;
-        if constexpr (!UnitWeight) inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x), minimumWeight));
-        const auto interpolate = [&](const FillPlaneLanes& lanes) {
-            const __m128 value = lanes.At(x);
-            if constexpr (UnitWeight) return value;
-            return _mm_mul_ps(value, inverseQ);
-        };
-        if (fill.diffuse) {
-            // Saturated as ColorsFromVarying does.
-            _mm_store_ps(registers.diffuse.r, SaturateLanes(interpolate(fill.lanes[0])));
-            _mm_store_ps(registers.diffuse.g, SaturateLanes(interpolate(fill.lanes[1])));
-            _mm_store_ps(registers.diffuse.b, SaturateLanes(interpolate(fill.lanes[2])));
-            _mm_store_ps(registers.diffuse.a, SaturateLanes(interpolate(fill.lanes[3])));
-        }
+        p.inverseQ = one;
+        if constexpr (!UnitWeight) p.inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(p.x), minimumWeight));
         for (unsigned i = 0; i < stageCount; ++i) {
             const FillStage& stage = cascade.stage(i);
-            if (stage.sampler) {
-                _mm_store_ps(coordinates[0], interpolate(stage.coordinate[0]));
-                _mm_store_ps(coordinates[1], interpolate(stage.coordinate[1]));
-                if (stage.coordinateCount == 3) _mm_store_ps(coordinates[2], interpolate(stage.coordinate[2]));
-                // Channel-split: the sampler writes StageColors' rows.
-                SampleQuadChannels(*stage.sampler, coordinates[0], coordinates[1], coordinates[2],
-                                   registers.texel.r, kTextureStageLanes);
+            if (!stage.sampler) continue;
+            for (unsigned c = 0; c < stage.coordinateCount; ++c) {
+                __m128 value = stage.coordinate[c].At(p.x);
+                if constexpr (!UnitWeight) value = _mm_mul_ps(value, p.inverseQ);
+                _mm_store_ps(coordinates[i][c] + 4 * pendingCount, value);
             }
-            RunFillOperations(stage, current);
         }
-        __m128 cr = _mm_load_ps(registers.current.r), cg = _mm_load_ps(registers.current.g);
-        __m128 cb = _mm_load_ps(registers.current.b);
-        if constexpr (Extras) {
-            if (fill.specular) {
-                // AddSpecularColor after the cascade, the specular color
-                // saturated as ColorsFromVarying does.
-                if (specularPlanes) {
-                    AddFillSpecular(SaturateLanes(interpolate(fill.specularLanes[0])),
-                                    SaturateLanes(interpolate(fill.specularLanes[1])),
-                                    SaturateLanes(interpolate(fill.specularLanes[2])), cr, cg, cb);
-                } else {
-                    AddFillSpecular(fill.specularConstant[0], fill.specularConstant[1], fill.specularConstant[2], cr,
-                                    cg, cb);
-                }
-            }
-            if (fogOn) fog.Apply<UnitWeight>(x, zx, inverseQ, cr, cg, cb);
-        }
-        // The merger's saturation of the color.
-        const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests, AlphaOne>(
-            setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live, depth, SaturateLanes(cr),
-            SaturateLanes(cg), SaturateLanes(cb), SaturateLanes(_mm_load_ps(registers.current.a)));
-        if (counting) passed += unsigned(__builtin_popcount(written));
+        if (++pendingCount == kSampleBatchQuads) shadePending();
     }
+    if (pendingCount) shadePending();
     return passed;
 }
 
