@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <functional>
 #include <utility>
 #include <vector>
 
@@ -149,23 +148,32 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
     WorkerPool& pool = WorkerPool::Instance();
     const unsigned tasks = unsigned((sequence.size() + kEntriesPerTask - 1) / kEntriesPerTask);
     const bool spread = tasks >= 2 && pool.ThreadCount() >= 2;
-    const auto forEachTask = [&](const std::function<void(size_t, size_t)>& range) {
-        if (!spread) return range(0, sequence.size());
+    // range(first, stop) over the sequence: whole on this thread for a
+    // small draw (no std::function, no allocation), in tasks otherwise.
+    const auto forEachTask = [&](auto&& range) {
+        if (!spread) return range(size_t{0}, sequence.size());
         pool.ParallelFor(tasks, [&](unsigned task) {
             const size_t first = size_t(task) * kEntriesPerTask;
             range(first, std::min(sequence.size(), first + kEntriesPerTask));
         });
     };
-    // The lowest and highest index, per task and then over the tasks.
-    std::vector<std::pair<int64_t, int64_t>> extremes(spread ? tasks : 1, {INT64_MAX, INT64_MIN});
-    forEachTask([&](size_t first, size_t stop) {
-        const auto [low, high] = std::minmax_element(sequence.begin() + first, sequence.begin() + stop);
-        extremes[first / kEntriesPerTask] = {*low, *high};
-    });
+    // The lowest and highest index: per task and then over the tasks for a
+    // large draw, directly otherwise (a small draw allocates nothing here).
     int64_t lowestIndex = INT64_MAX, highestIndex = INT64_MIN;
-    for (const auto& [low, high] : extremes) {
-        lowestIndex = std::min(lowestIndex, low);
-        highestIndex = std::max(highestIndex, high);
+    if (spread) {
+        std::vector<std::pair<int64_t, int64_t>> extremes(tasks);
+        forEachTask([&](size_t first, size_t stop) {
+            const auto [low, high] = std::minmax_element(sequence.begin() + first, sequence.begin() + stop);
+            extremes[first / kEntriesPerTask] = {*low, *high};
+        });
+        for (const auto& [low, high] : extremes) {
+            lowestIndex = std::min(lowestIndex, low);
+            highestIndex = std::max(highestIndex, high);
+        }
+    } else {
+        const auto [low, high] = std::minmax_element(sequence.begin(), sequence.end());
+        lowestIndex = *low;
+        highestIndex = *high;
     }
     const int64_t lowest = lowestIndex;
     const uint64_t span = uint64_t(highestIndex - lowestIndex) + 1;
