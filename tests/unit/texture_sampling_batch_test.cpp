@@ -31,15 +31,6 @@ namespace {
 
 using namespace sampling_test;
 
-struct Random {
-    uint64_t state;
-    uint32_t Next() {
-        state = state * 6364136223846793005ull + 1442695040888963407ull;
-        return uint32_t(state >> 32);
-    }
-    float Coordinate(float lo, float hi) { return lo + (hi - lo) * float(Next() >> 8) / float(1u << 24); }
-};
-
 constexpr float kInf = std::numeric_limits<float>::infinity();
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kUnwritten = 12345.0f;

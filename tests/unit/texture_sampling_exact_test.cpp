@@ -23,16 +23,6 @@ namespace {
 
 using namespace sampling_test;
 
-// A fixed pseudo-random sequence (64-bit LCG, top bits).
-struct Random {
-    uint64_t state;
-    uint32_t Next() {
-        state = state * 6364136223846793005ull + 1442695040888963407ull;
-        return uint32_t(state >> 32);
-    }
-    float Coordinate(float lo, float hi) { return lo + (hi - lo) * float(Next() >> 8) / float(1u << 24); }
-};
-
 TEST(TextureSamplingExact, UnormByteIsTheCorrectlyRoundedQuotient) {
     // An 8-bit UNORM channel v reads as v / 255: the float nearest to it,
     // which is what one IEEE division gives.

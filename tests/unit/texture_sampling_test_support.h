@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -123,6 +124,16 @@ inline DWORD FloatBits(float f) {
     std::memcpy(&d, &f, 4);
     return d;
 }
+
+// A fixed pseudo-random sequence (64-bit LCG, top bits), the tests' inputs.
+struct Random {
+    uint64_t state;
+    uint32_t Next() {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return uint32_t(state >> 32);
+    }
+    float Coordinate(float lo, float hi) { return lo + (hi - lo) * float(Next() >> 8) / float(1u << 24); }
+};
 
 }  // namespace sampling_test
 }  // namespace soft9
