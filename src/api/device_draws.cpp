@@ -49,22 +49,25 @@ std::vector<int64_t> SequentialVertices(uint64_t first, uint64_t count) {
 // index position at or past `available` indices reads -1 (no vertex).
 std::vector<int64_t> IndexedVertices(const uint8_t* indices, size_t available, bool index32, uint64_t start,
                                      uint64_t count, int64_t base) {
-    std::vector<int64_t> sequence(count);
-    for (uint64_t i = 0; i < count; ++i) {
-        const uint64_t position = start + i;
-        if (position >= available) {
-            sequence[i] = -1;
-            continue;
+    std::vector<int64_t> sequence(count, -1);  // -1: past the index buffer's end
+    // The positions inside the buffer first, in loops of one index width
+    // each (no per-index branch: they vectorize), the rest stays -1.
+    const uint64_t inside = start < available ? std::min<uint64_t>(count, available - start) : 0;
+    int64_t* out = sequence.data();
+    if (index32) {
+        const uint8_t* from = indices + start * 4;
+        for (uint64_t i = 0; i < inside; ++i) {
+            uint32_t index;
+            std::memcpy(&index, from + i * 4, 4);
+            out[i] = base + int64_t(index);
         }
-        uint32_t index;
-        if (index32) {
-            std::memcpy(&index, indices + position * 4, 4);
-        } else {
-            uint16_t index16;
-            std::memcpy(&index16, indices + position * 2, 2);
-            index = index16;
+    } else {
+        const uint8_t* from = indices + start * 2;
+        for (uint64_t i = 0; i < inside; ++i) {
+            uint16_t index;
+            std::memcpy(&index, from + i * 2, 2);
+            out[i] = base + int64_t(index);
         }
-        sequence[i] = base + int64_t(index);
     }
     return sequence;
 }
