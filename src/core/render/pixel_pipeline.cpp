@@ -2,6 +2,7 @@
 
 #include "core/render/pixel_pipeline_diffuse_fill.h"
 #include "core/render/pixel_pipeline_fill_merge.h"
+#include "core/render/pixel_pipeline_shader_fill.h"
 #include "core/render/pixel_pipeline_texture_fill.h"
 #include "core/raster/quad_simd.h"
 
@@ -211,8 +212,15 @@ bool MergerReadsEyeW(const PixelPipelineSetup& setup) {
 
 FillPathChoice ChooseFillPath(const PixelPipelineSetup& setup) {
     FillPathChoice choice;
-    const FillMergePath merge = setup.shader.program ? FillMergePath::None : FillMergePathOf(setup.merger);
+    const FillMergePath merge = FillMergePathOf(setup.merger);
     if (merge == FillMergePath::None) return choice;
+    if (setup.shader.program) {
+        // Lines and points with a shader (interpolatedDiffuse) take the general path.
+        if (!ShaderFillApplies(setup)) return choice;
+        choice.stages = FillStages::Shader;
+        choice.merge = merge;
+        return choice;
+    }
     choice.interpolatedDiffuse = DiffuseFillPathOf(setup);
     if (merge != FillMergePath::BlendArgbAlphaOne && DiffuseFillStages(setup)) {
         choice.stages = FillStages::Diffuse;
@@ -279,9 +287,20 @@ void ShadeTriangleQuads(const PixelPipelineSetup& setup, const TriangleInterpola
     const FillPathChoice& fill = setup.fill;
     if (fill.stages != FillStages::None) {
         uint64_t passed = 0;
-        if (fill.stages == FillStages::Diffuse
-                ? ShadeDiffuseFillRasterQuads(fill.merge, setup, planes, primitive, quads, count, &passed)
-                : ShadeTextureFillRasterQuads(fill.merge, setup, planes, primitive, quads, count, &passed)) {
+        bool shaded = false;
+        switch (fill.stages) {
+            case FillStages::Diffuse:
+                shaded = ShadeDiffuseFillRasterQuads(fill.merge, setup, planes, primitive, quads, count, &passed);
+                break;
+            case FillStages::Texture:
+                shaded = ShadeTextureFillRasterQuads(fill.merge, setup, planes, primitive, quads, count, &passed);
+                break;
+            case FillStages::Shader:
+                shaded = ShadeShaderFillRasterQuads(fill.merge, setup, planes, primitive, quads, count, &passed);
+                break;
+            case FillStages::None: break;
+        }
+        if (shaded) {
             if (setup.occlusionSamples && passed)
                 setup.occlusionSamples->fetch_add(passed, std::memory_order_relaxed);
             return;

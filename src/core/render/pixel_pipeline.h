@@ -49,6 +49,7 @@ enum class FillStages : uint8_t {
     None,     // the general pipeline
     Diffuse,  // pixel_pipeline_diffuse_fill: one selection of the diffuse color
     Texture,  // pixel_pipeline_texture_fill: SELECTARG / MODULATE stages that sample
+    Shader,   // pixel_pipeline_shader_fill: a pixel shader's oC0, inputs from the planes
 };
 
 struct FillPathChoice {

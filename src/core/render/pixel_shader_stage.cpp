@@ -39,6 +39,14 @@ static_assert(sizeof(QuadColor) == 16 * sizeof(float) && offsetof(QuadColor, a) 
 
 }  // namespace
 
+PixelShaderLanes ThreadPixelShaderLanes(size_t inputCount) {
+    thread_local std::unique_ptr<PixelShaderScratch> scratch;
+    if (!scratch) scratch = std::make_unique<PixelShaderScratch>();
+    std::vector<LaneVec4>& inputs = scratch->inputs;
+    if (inputs.size() < std::max<size_t>(inputCount, 1)) inputs.resize(std::max<size_t>(inputCount, 1));
+    return {&scratch->batch, inputs.data()};
+}
+
 // Per batch of up to 4 quads: the inputs' declared components gathered
 // into the lanes, the shader run, its outputs scattered back to the quads.
 // Everything the loops read is loaded into locals first: the copies go
@@ -50,10 +58,7 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
     const bool frontFacing = counterClockwise == (setup.cullMode == D3DCULL_CW);
     const ShaderInterface& io = InterfaceOf(*setup.program);
     const size_t inputCount = setup.inputVaryings.size();
-    thread_local std::unique_ptr<PixelShaderScratch> scratch;
-    if (!scratch) scratch = std::make_unique<PixelShaderScratch>();
-    std::vector<LaneVec4>& inputs = scratch->inputs;
-    if (inputs.size() < std::max<size_t>(inputCount, 1)) inputs.resize(std::max<size_t>(inputCount, 1));
+    const PixelShaderLanes lanes = ThreadPixelShaderLanes(inputCount);
 
     count = std::min(count, 4u);
     // Lanes of absent quads repeat the last quad (run, never read).
@@ -64,7 +69,7 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
     // read no others of ShaderBatch::inputs (ShaderIoSlot::mask).
     const int8_t* const varyings = setup.inputVaryings.data();
     const ShaderIoSlot* const declared = io.inputs.data();
-    LaneVec4* const in = inputs.data();
+    LaneVec4* const in = lanes.inputs;
     for (size_t i = 0; i < inputCount; ++i) {
         const int slot = varyings[i];
         const unsigned mask = declared[i].mask;
@@ -90,7 +95,7 @@ void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* 
             std::memcpy(&r.c[c][12], q3[c], 4 * sizeof(float));
         }
     }
-    ShaderBatch& b = scratch->batch;
+    ShaderBatch& b = *lanes.batch;
     b.inputs = in;
     b.outputs = nullptr;
     const bool writesDepth = io.writesDepth;

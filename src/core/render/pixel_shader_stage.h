@@ -14,6 +14,7 @@
 #include "core/raster/triangle_interpolants.h"
 #include "core/shader/shader_program.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -44,6 +45,16 @@ void LinkPixelShaderInputs(const ShaderProgram& program, PixelShaderSetup* setup
 // does not write) and z where the shader writes oDepth, and clearing the
 // coverage of killed pixels. counterClockwise is the primitive's winding
 // (vFace with cullMode).
+// The calling thread's shader batch and input registers (at least
+// inputCount of them), kept between calls: the batch is a few KiB. What a
+// previous call left in them is stale; the caller fills what the program
+// reads (its inputs' declared components, vPos, vFace) before RunShader.
+struct PixelShaderLanes {
+    ShaderBatch* batch;
+    LaneVec4* inputs;
+};
+PixelShaderLanes ThreadPixelShaderLanes(size_t inputCount);
+
 void RunPixelShaderQuads(const PixelShaderSetup& setup, const QuadInterpolants* quads, const int32_t* quadX,
                          const int32_t* quadY, unsigned count, bool counterClockwise, unsigned targetCount,
                          QuadFragments* fragments);
