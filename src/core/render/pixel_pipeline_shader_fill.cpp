@@ -100,6 +100,7 @@ uint64_t ShadeShaderQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
         // Lanes of absent quads repeat the last quad (run, never read), as
         // RunPixelShaderQuads has them.
         __m128 x[4], y[4], inverseQ[4];
+#pragma GCC unroll 4
         for (unsigned q = 0; q < 4; ++q) {
             const RasterQuad& quad = group[std::min(q, n - 1)];
             x[q] = FillPixelX(quad.x, triangle.originX);
@@ -114,6 +115,7 @@ uint64_t ShadeShaderQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
         }
         for (unsigned j = 0; j < rows.planeCount; ++j) {
             const PlaneRow& plane = rows.planes[j];
+#pragma GCC unroll 4
             for (unsigned q = 0; q < 4; ++q) {
                 __m128 value = _mm_add_ps(_mm_add_ps(plane.atOrigin, _mm_mul_ps(plane.ddx, x[q])),
                                           _mm_mul_ps(plane.ddy, y[q]));
