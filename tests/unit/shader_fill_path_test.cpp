@@ -13,7 +13,9 @@
 // Planes with and without a perspective weight, Gouraud and flat
 // (constant) colors; targets A8R8G8B8 and X8R8G8B8, written or blended
 // (SRCALPHA / INVSRCALPHA, and ONE / INVSRCALPHA for alpha), with and
-// without a depth test and an occlusion count; partial quads, an uncovered
+// without a depth test and an occlusion count; the merger's fog (table fog
+// LINEAR, EXP, EXP2 from z or w, vertex fog with and without an
+// interpolated factor) on the shader's color; partial quads, an uncovered
 // quad, a quad drawn twice and batches that are not a multiple of four
 // quads. The default run uses the shader JIT where the build has it; the
 // interpreter-only ctest run (SOFT9_SHADER_JIT=0) runs the same cases in
@@ -392,6 +394,7 @@ TEST(PixelShaderFillPath, NotTakenForOtherStates) {
     twoTargets->setup.merger.targets[1] = twoTargets->setup.merger.targets[0];
     twoTargets->setup.merger.blend[1] = twoTargets->setup.merger.blend[0];
     EXPECT_EQ(chosen(*twoTargets), FillStages::None);
+    // The merger's fog is the path's (TriangleQuadsWithFogMatchGeneralPath).
     auto fog = fresh();
     PixelFogState fogState;
     fogState.fogEnable = true;
@@ -400,7 +403,7 @@ TEST(PixelShaderFillPath, NotTakenForOtherStates) {
     fogState.end = 1.0f;
     fog->setup.merger.fog = MakePixelFogSetup(fogState);
     ASSERT_NE(fog->setup.merger.fog.kind, PixelFogKind::None);
-    EXPECT_EQ(chosen(*fog), FillStages::None);
+    EXPECT_EQ(chosen(*fog), FillStages::Shader);
     // oDepth: the general path's.
     const ShaderCase depthShader{"oDepth",
                                  "ps_2_0\n"
@@ -469,6 +472,99 @@ TEST(PixelShaderFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
                 EXPECT_EQ(fusedCount.load(), generalCount.load()) << where;
                 if (target.count) {
                     EXPECT_GT(fusedCount.load(), 0u) << where;
+                }
+            }
+        }
+    }
+}
+
+// The merger's fog on the shader's color (not saturated for ps_2_0 and
+// ps_3_0, saturated as it leaves a ps_1_1 shader), against InterpolateQuad
+// + the general path, bit for bit.
+struct FogCase {
+    const char* name;
+    PixelFogState state;
+    bool factorVarying;  // the draw interpolates the vertex fog factor
+};
+
+std::vector<FogCase> FogCases() {
+    const auto table = [](DWORD mode, bool useW, float start, float end, float density) {
+        PixelFogState state;
+        state.fogEnable = true;
+        state.tableMode = mode;
+        state.useW = useW;
+        state.start = start;
+        state.end = end;
+        state.density = density;
+        state.color = 0x80FF8020u;
+        return state;
+    };
+    PixelFogState vertex;
+    vertex.fogEnable = true;
+    vertex.vertexFog = true;
+    vertex.color = 0x00406080u;
+    return {
+        {"linear from z", table(D3DFOG_LINEAR, false, 0.1f, 0.6f, 1.0f), false},
+        {"exp from z", table(D3DFOG_EXP, false, 0.0f, 1.0f, 2.5f), false},
+        {"exp2 from w", table(D3DFOG_EXP2, true, 0.0f, 1.0f, 0.7f), false},
+        {"linear from w", table(D3DFOG_LINEAR, true, 0.5f, 2.0f, 1.0f), false},
+        {"linear, start = end", table(D3DFOG_LINEAR, false, 0.35f, 0.35f, 1.0f), false},
+        {"vertex fog, factor interpolated", vertex, true},
+        {"vertex fog, no factor", vertex, false},
+    };
+}
+
+TEST(PixelShaderFillPath, TriangleQuadsWithFogMatchGeneralPath) {
+    const std::vector<RasterQuad> raster = RasterQuads();
+    const Target targets[] = {{D3DFMT_A8R8G8B8, false, false, false}, {D3DFMT_X8R8G8B8, true, true, true},
+                              {D3DFMT_A8R8G8B8, true, false, false, true}};
+    for (const ShaderCase& shader : kShaders) {
+        for (const FogCase& fog : FogCases()) {
+            for (const Target& target : targets) {
+                for (unsigned variant = 0; variant < 8; ++variant) {
+                    const bool unitWeight = variant & 1, flat = (variant >> 1) & 1;
+                    std::unique_ptr<Scene> scenes[2];
+                    for (auto& scene : scenes) {
+                        scene = std::make_unique<Scene>(shader, target.format, target.blend, target.depthTest,
+                                                        target.alphaOne);
+                        ASSERT_TRUE(scene->program) << shader.name;
+                        scene->setup.merger.fog = MakePixelFogSetup(fog.state);
+                        if (fog.factorVarying) scene->setup.layout.activeVaryings |= 1u << kVaryingFog;
+                        scene->setup.fill = ChooseFillPath(scene->setup);
+                    }
+                    Scene& fused = *scenes[0];
+                    Scene& general = *scenes[1];
+                    ASSERT_NE(fused.setup.merger.fog.kind, PixelFogKind::None) << fog.name;
+                    ASSERT_EQ(fused.setup.fill.stages, FillStages::Shader) << shader.name << ", " << fog.name;
+                    TriangleInterpolants planes =
+                        Planes(fused.setup.layout.activeVaryings, unitWeight, flat, variant >> 2);
+                    // Eye w for table fog from w (MergerReadsEyeW): 1 / rhw.
+                    planes.rhw = {0.8f, 0.013f, -0.009f};
+                    planes.readsRhw = MergerReadsEyeW(fused.setup);
+                    if (fog.factorVarying) {
+                        // The factor runs outside 0..1 at some pixels (saturated).
+                        for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
+                            if (planes.perspectiveComponent[j] == kVaryingFog * 4)
+                                planes.perspective[j] = {0.7f, -0.06f, 0.045f};
+                        }
+                    }
+                    std::atomic<uint64_t> fusedCount{0}, generalCount{0};
+                    if (target.count) {
+                        fused.setup.occlusionSamples = &fusedCount;
+                        general.setup.occlusionSamples = &generalCount;
+                    }
+                    const std::vector<uint32_t> before = fused.color;
+                    DrawFused(fused, planes, raster.data(), unsigned(raster.size()), MergePrimitive{});
+                    DrawGeneral(general, planes, raster.data(), unsigned(raster.size()), MergePrimitive{});
+                    const std::string where = std::string(shader.name) + ", " + fog.name + ", variant " +
+                                              std::to_string(variant) + ", format " + std::to_string(target.format) +
+                                              ", blend " + std::to_string(target.blend) + ", depth " +
+                                              std::to_string(target.depthTest);
+                    EXPECT_EQ(fused.color, general.color) << where;
+                    EXPECT_NE(fused.color, before) << where;
+                    EXPECT_EQ(0, std::memcmp(fused.depth.data(), general.depth.data(), fused.depth.size() * 4))
+                        << where;
+                    EXPECT_EQ(fusedCount.load(), generalCount.load()) << where;
                 }
             }
         }

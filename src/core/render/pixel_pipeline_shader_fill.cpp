@@ -11,7 +11,7 @@ namespace soft9 {
 #if defined(__SSE2__)
 
 bool ShaderFillApplies(const PixelPipelineSetup& setup) {
-    if (!setup.shader.program || setup.merger.fog.kind != PixelFogKind::None) return false;
+    if (!setup.shader.program) return false;
     const ShaderInterface& io = InterfaceOf(*setup.shader.program);
     return !io.writesDepth && setup.shader.inputVaryings.size() == io.inputs.size();
 }
@@ -79,14 +79,16 @@ struct ShaderFillRows {
 
 inline unsigned CountPixels(QuadMask mask) { return unsigned(__builtin_popcount(mask)); }
 
-template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests>
+// Fog: the merger's fog runs (false: the loop has no step for it).
+template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests, bool Fog>
 uint64_t ShadeShaderQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& triangle,
-                              const MergePrimitive& primitive, const ShaderFillRows& rows, ShaderBatch& b,
-                              const RasterQuad* quads, unsigned count) {
+                              const MergePrimitive& primitive, const ShaderFillRows& rows, FillFogPlanes& fog,
+                              ShaderBatch& b, const RasterQuad* quads, unsigned count) {
     const PixelShaderSetup& shader = setup.shader;
     const ShaderInterface& io = InterfaceOf(*shader.program);
     const bool counting = Tests && setup.occlusionSamples != nullptr;
-    const bool readsZ = Tests && setup.merger.depthStencil.run != nullptr;
+    const bool readsZ = (Tests && setup.merger.depthStencil.run != nullptr) || (Fog && fog.fromZ());
+    const bool saturate = shader.saturateColor;
     const bool readsPosition = io.readsPosition, readsFace = io.readsFace;
     const bool writesColor0 = io.colorOutputs & 1u;
     const bool frontFacing = primitive.counterClockwise == (shader.cullMode == D3DCULL_CW);
@@ -99,7 +101,7 @@ uint64_t ShadeShaderQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
         const RasterQuad* const group = quads + first;
         // Lanes of absent quads repeat the last quad (run, never read), as
         // RunPixelShaderQuads has them.
-        __m128 x[4], y[4], inverseQ[4];
+        __m128 x[4], y[4], inverseQ[4] = {one, one, one, one};
 #pragma GCC unroll 4
         for (unsigned q = 0; q < 4; ++q) {
             const RasterQuad& quad = group[std::min(q, n - 1)];
@@ -150,36 +152,61 @@ uint64_t ShadeShaderQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
             const QuadMask live = quad.coverage & ~QuadMask((killed >> (4 * q)) & 0xFu) & kFullQuad;
             if (!live) continue;
             alignas(16) float depth[kQuadPixels];
+            __m128 zx = _mm_setzero_ps();
             if (readsZ) {
-                _mm_store_ps(depth, _mm_add_ps(_mm_add_ps(z.atOrigin, _mm_mul_ps(z.ddx, x[q])),
-                                               _mm_mul_ps(zDdy, y[q])));
+                zx = _mm_add_ps(_mm_add_ps(z.atOrigin, _mm_mul_ps(z.ddx, x[q])), _mm_mul_ps(zDdy, y[q]));
+                _mm_store_ps(depth, zx);
             }
-            // The merger's saturation of the shader's color (NaN -> 0).
+            __m128 r = _mm_loadu_ps(&color.c[0][q * 4]), g = _mm_loadu_ps(&color.c[1][q * 4]);
+            __m128 bl = _mm_loadu_ps(&color.c[2][q * 4]), a = _mm_loadu_ps(&color.c[3][q * 4]);
+            if constexpr (Fog) {
+                // ps_1_x's std::clamp to 0..1 as the color leaves the shader
+                // (ClampUnitLanes: NaN and -0 kept), which the fog blend
+                // sees; then the merger's fog on the color as it is.
+                if (saturate) {
+                    r = ClampUnitLanes(r);
+                    g = ClampUnitLanes(g);
+                    bl = ClampUnitLanes(bl);
+                    a = ClampUnitLanes(a);
+                }
+                fog.Row(y[q]);
+                fog.Apply<UnitWeight>(x[q], zx, inverseQ[q], r, g, bl);
+            }
+            // The merger's saturation of the color (NaN -> 0).
             const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests, AlphaOne>(
-                setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live, depth,
-                SaturateLanes(_mm_loadu_ps(&color.c[0][q * 4])), SaturateLanes(_mm_loadu_ps(&color.c[1][q * 4])),
-                SaturateLanes(_mm_loadu_ps(&color.c[2][q * 4])), SaturateLanes(_mm_loadu_ps(&color.c[3][q * 4])));
+                setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live, depth, SaturateLanes(r),
+                SaturateLanes(g), SaturateLanes(bl), SaturateLanes(a));
             if (counting) passed += CountPixels(written);
         }
     }
     return passed;
 }
 
-template <bool HasAlpha, bool Blend, bool AlphaOne>
+template <bool HasAlpha, bool Blend, bool AlphaOne, bool Fog>
 uint64_t ShadeShaderQuadsTested(const PixelPipelineSetup& setup, const TriangleInterpolants& triangle,
-                                const MergePrimitive& primitive, const ShaderFillRows& rows, ShaderBatch& b,
-                                const RasterQuad* quads, unsigned count) {
+                                const MergePrimitive& primitive, const ShaderFillRows& rows, FillFogPlanes& fog,
+                                ShaderBatch& b, const RasterQuad* quads, unsigned count) {
     const bool tests = FillNeedsTests(setup.merger, setup.occlusionSamples);
     if (triangle.unitWeight) {
-        return tests ? ShadeShaderQuadsWith<HasAlpha, Blend, AlphaOne, true, true>(setup, triangle, primitive, rows,
-                                                                                   b, quads, count)
-                     : ShadeShaderQuadsWith<HasAlpha, Blend, AlphaOne, true, false>(setup, triangle, primitive, rows,
-                                                                                    b, quads, count);
+        return tests ? ShadeShaderQuadsWith<HasAlpha, Blend, AlphaOne, true, true, Fog>(setup, triangle, primitive,
+                                                                                        rows, fog, b, quads, count)
+                     : ShadeShaderQuadsWith<HasAlpha, Blend, AlphaOne, true, false, Fog>(setup, triangle, primitive,
+                                                                                         rows, fog, b, quads, count);
     }
-    return tests ? ShadeShaderQuadsWith<HasAlpha, Blend, AlphaOne, false, true>(setup, triangle, primitive, rows, b,
-                                                                                quads, count)
-                 : ShadeShaderQuadsWith<HasAlpha, Blend, AlphaOne, false, false>(setup, triangle, primitive, rows, b,
-                                                                                 quads, count);
+    return tests ? ShadeShaderQuadsWith<HasAlpha, Blend, AlphaOne, false, true, Fog>(setup, triangle, primitive, rows,
+                                                                                     fog, b, quads, count)
+                 : ShadeShaderQuadsWith<HasAlpha, Blend, AlphaOne, false, false, Fog>(setup, triangle, primitive,
+                                                                                      rows, fog, b, quads, count);
+}
+
+template <bool HasAlpha, bool Blend, bool AlphaOne>
+uint64_t ShadeShaderQuadsFogged(const PixelPipelineSetup& setup, const TriangleInterpolants& triangle,
+                                const MergePrimitive& primitive, const ShaderFillRows& rows, FillFogPlanes& fog,
+                                ShaderBatch& b, const RasterQuad* quads, unsigned count) {
+    return fog.on() ? ShadeShaderQuadsTested<HasAlpha, Blend, AlphaOne, true>(setup, triangle, primitive, rows, fog,
+                                                                              b, quads, count)
+                    : ShadeShaderQuadsTested<HasAlpha, Blend, AlphaOne, false>(setup, triangle, primitive, rows,
+                                                                               fog, b, quads, count);
 }
 
 }  // namespace
@@ -190,24 +217,27 @@ bool ShadeShaderFillRasterQuads(FillMergePath path, const PixelPipelineSetup& se
     const PixelShaderLanes lanes = ThreadPixelShaderLanes(setup.shader.inputVaryings.size());
     ShaderFillRows rows;
     if (!rows.Resolve(setup.shader, planes, lanes.inputs)) return false;
+    FillFogPlanes fog;  // off unless the merger fogs
+    if (setup.merger.fog.kind != PixelFogKind::None && !fog.Init(setup.merger.fog, setup.layout, planes))
+        return false;
     ShaderBatch& b = *lanes.batch;
     b.inputs = lanes.inputs;
     b.outputs = nullptr;
     switch (path) {
         case FillMergePath::BlendArgb:
-            *passed = ShadeShaderQuadsTested<true, true, false>(setup, planes, primitive, rows, b, quads, count);
+            *passed = ShadeShaderQuadsFogged<true, true, false>(setup, planes, primitive, rows, fog, b, quads, count);
             return true;
         case FillMergePath::BlendXrgb:
-            *passed = ShadeShaderQuadsTested<false, true, false>(setup, planes, primitive, rows, b, quads, count);
+            *passed = ShadeShaderQuadsFogged<false, true, false>(setup, planes, primitive, rows, fog, b, quads, count);
             return true;
         case FillMergePath::WriteArgb:
-            *passed = ShadeShaderQuadsTested<true, false, false>(setup, planes, primitive, rows, b, quads, count);
+            *passed = ShadeShaderQuadsFogged<true, false, false>(setup, planes, primitive, rows, fog, b, quads, count);
             return true;
         case FillMergePath::WriteXrgb:
-            *passed = ShadeShaderQuadsTested<false, false, false>(setup, planes, primitive, rows, b, quads, count);
+            *passed = ShadeShaderQuadsFogged<false, false, false>(setup, planes, primitive, rows, fog, b, quads, count);
             return true;
         case FillMergePath::BlendArgbAlphaOne:
-            *passed = ShadeShaderQuadsTested<true, true, true>(setup, planes, primitive, rows, b, quads, count);
+            *passed = ShadeShaderQuadsFogged<true, true, true>(setup, planes, primitive, rows, fog, b, quads, count);
             return true;
         case FillMergePath::None: break;
     }

@@ -8,10 +8,11 @@
 // when a pixel shader is set, it does not write oDepth, the merger allows
 // the fused merge (FillMergePathOf: no alpha test, no w-buffer, one
 // A8R8G8B8 / X8R8G8B8 target, every channel written, no sRGB, blending off,
-// SRCALPHA / INVSRCALPHA or its ONE / INVSRCALPHA alpha form) and there is
-// no fog. texkill, vPos and vFace are taken. Everything else (oDepth, more
-// targets, fog, other formats or blends, alpha test) goes the general way,
-// as does a triangle whose planes lack a component the shader declares.
+// SRCALPHA / INVSRCALPHA or its ONE / INVSRCALPHA alpha form). texkill,
+// vPos, vFace and the merger's fog (table fog from z or w, vertex fog) are
+// taken. Everything else (oDepth, more targets, other formats or blends,
+// alpha test, the w-buffer) goes the general way, as does a triangle whose
+// planes lack a component the shader declares or the vertex fog factor.
 //
 // The result is the general path's, bit for bit: each input component is
 // InterpolateQuad's value ((atOrigin + ddx * x) + ddy * y, times 1 / q with
@@ -19,10 +20,11 @@
 // constants as they are; 0 for inputs with no varying), the batch is the
 // one RunPixelShaderQuads builds (same groups of four quads, absent lanes
 // repeating the last quad, vPos, vFace, oC0 = 0 when the shader does not
-// write it), and the merge saturates oC0 as the general merger does.
-// ps_1_x's saturation as the color leaves the shader (std::clamp to 0..1)
-// is left out: the merger's saturation after it gives the same bits
-// (NaN -> 0, -0 -> +0 either way).
+// write it), the fog is FillFogPlanes' (the merger's formulas on the
+// shader's color as it is) and the merge saturates oC0 as the general
+// merger does. ps_1_x's saturation as the color leaves the shader
+// (std::clamp to 0..1) runs only before fog: without fog the merger's
+// saturation after it gives the same bits (NaN -> 0, -0 -> +0 either way).
 #pragma once
 
 #include "core/raster/rasterize_triangle.h"
