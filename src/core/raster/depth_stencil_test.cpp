@@ -1,5 +1,7 @@
 #include "core/raster/depth_stencil_test.h"
 
+#include "core/raster/depth_only_quad.h"
+
 #include <cmath>
 #include <cstring>
 
@@ -238,17 +240,31 @@ StencilFaceSetup MakeFace(const StencilFaceState& state) {
     return face;
 }
 
+// The SSE2 routine for the depth test without the stencil test, by ZFUNC
+// and ZWRITEENABLE (depth_only_quad.h); null where a format has none.
+using DepthOnlyPicker = DepthStencilQuadFn (*)(DWORD func, bool write);
+
 struct FormatRoutine {
     D3DFORMAT format;
     DepthStencilQuadFn run;
     bool hasDepth;
     uint32_t stencilMax;
     uint32_t (*encode)(float);
+    DepthOnlyPicker depthOnly;
 };
 
 template <class L>
+constexpr DepthOnlyPicker DepthOnlyFor() {
+#if defined(__SSE2__)
+    if constexpr (L::kKind == DepthCode::Fixed && L::kDepthMax <= 0xFFFFFFu) return depth_only::Select<L>;
+#endif
+    return nullptr;
+}
+
+template <class L>
 constexpr FormatRoutine Routine(D3DFORMAT format) {
-    return {format, RunDepthStencilQuad<L>, L::kKind != DepthCode::None, L::kStencilMax, EncodeDepth<L>};
+    return {format, RunDepthStencilQuad<L>, L::kKind != DepthCode::None, L::kStencilMax, EncodeDepth<L>,
+            DepthOnlyFor<L>()};
 }
 
 const FormatRoutine kRoutines[] = {
@@ -300,6 +316,8 @@ bool MakeDepthStencilSetup(const DepthStencilState& state, const DepthStencilSur
     setup->faces[0] = MakeFace(state.clockwise);
     setup->faces[1] = state.twoSidedStencil ? MakeFace(state.counterClockwise) : setup->faces[0];
     if (setup->depthTest || setup->stencilTest) setup->run = routine->run;
+    if (setup->depthTest && !setup->stencilTest && routine->depthOnly)
+        setup->run = routine->depthOnly(state.zFunc, setup->depthWrite);
     return true;
 }
 
