@@ -306,6 +306,86 @@ SOFT9_AVX2_FUNCTION void StoreChannels(const __m128 out[4], float* channels, uns
     _mm_storeu_ps(channels + 3 * stride, out[3]);
 }
 
+// The bilinear pass over a batch whose quads all read one level (always
+// so where the LOD cannot matter): two quads per register, quad 2p in
+// lanes 0-3 and quad 2p + 1 in lanes 4-7, each axis in its own registers
+// (so u and v may differ in mode), the four taps (x0, y0), (x1, y0), (x0,
+// y1), (x1, y1) blended along x (fx), then y (fy). Each lane goes through
+// the operations of the one-quad forms in the same order (ReduceAxis,
+// LinearTaps, the nested lerps), so the bits are theirs; what this saves
+// is the per-quad work around them (half the reductions and address
+// steps, no tap records kept between steps, one store per channel and
+// pair where the quads' channels are adjacent).
+struct PairLevel {
+    const uint8_t* base;
+    AxisPair x, y;  // the level's width (x) and height (y) in both halves
+    __m256i pitch;
+};
+
+// False: a case left to the other forms (an address mode other than WRAP
+// and CLAMP).
+SOFT9_AVX2_FUNCTION bool MakePairLevel(const TextureView& view, const AddressMode address[2], unsigned level,
+                                       PairLevel* setup) {
+    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
+    if (!vectorMode(address[0]) || !vectorMode(address[1])) return false;
+    const TextureLevelView& lv = view.levels[0][level];
+    const int w = int(lv.width > 1 ? lv.width : 1), h = int(lv.height > 1 ? lv.height : 1);
+    setup->base = lv.data;
+    setup->x = MakeAxisPair(address[0], w, w);
+    setup->y = MakeAxisPair(address[1], h, h);
+    setup->pitch = _mm256_set1_epi32(int(lv.rowPitch));
+    return true;
+}
+
+// sample_soa.h's ReduceAxis over eight lanes (WRAP: c - floor(c) for |c| <
+// 2^23, else 0; CLAMP: MAXPS / MINPS to [-1, 2]).
+SOFT9_AVX2_FUNCTION __m256 ReduceAxis8(AddressMode mode, __m256 x) {
+    if (mode == AddressMode::Wrap) {
+        const __m256 magnitude = _mm256_and_ps(x, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)));
+        const __m256 small = _mm256_cmp_ps(magnitude, _mm256_set1_ps(8388608.0f), _CMP_LT_OQ);
+        // sample_simd::FloorSmall: trunc(x), minus 1 where it lies above x.
+        const __m256 t = _mm256_cvtepi32_ps(_mm256_cvttps_epi32(x));
+        const __m256 floor = _mm256_sub_ps(t, _mm256_and_ps(_mm256_cmp_ps(t, x, _CMP_GT_OQ), _mm256_set1_ps(1.0f)));
+        return _mm256_and_ps(small, _mm256_sub_ps(x, floor));
+    }
+    return _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(-1.0f)), _mm256_set1_ps(2.0f));
+}
+
+// The channels (r, g, b, a) of two quads' lanes at (u, v) on the level.
+template <bool kOpaque>
+SOFT9_AVX2_FUNCTION void BilinearPair(const PairLevel& level, __m256 u, __m256 v, __m256 out[4]) {
+    const Taps x = LinearTaps(level.x, ReduceAxis8(level.x.mode, u));
+    const Taps y = LinearTaps(level.y, ReduceAxis8(level.y.mode, v));
+    const __m256i row0 = _mm256_mullo_epi32(y.i0, level.pitch), row1 = _mm256_mullo_epi32(y.i1, level.pitch);
+    const __m256i x0 = _mm256_slli_epi32(x.i0, 2), x1 = _mm256_slli_epi32(x.i1, 2);
+    const __m256i texels[4] = {Gather(level.base, _mm256_add_epi32(row0, x0)),
+                               Gather(level.base, _mm256_add_epi32(row0, x1)),
+                               Gather(level.base, _mm256_add_epi32(row1, x0)),
+                               Gather(level.base, _mm256_add_epi32(row1, x1))};
+    bool opaque = kOpaque;
+    if constexpr (!kOpaque) {
+        // As BlendQuad: taps whose alpha bytes are all 0xff blend to alpha 1.
+        const __m256i all = _mm256_and_si256(_mm256_and_si256(texels[0], texels[1]),
+                                             _mm256_and_si256(texels[2], texels[3]));
+        const unsigned ones = unsigned(_mm256_movemask_epi8(_mm256_cmpeq_epi8(all, _mm256_set1_epi8(-1))));
+        opaque = (ones & 0x88888888u) == 0x88888888u;
+    }
+    __m256 t00[4], t10[4], t01[4], t11[4];
+    UnormChannels<true>(texels[0], t00);
+    UnormChannels<true>(texels[1], t10);
+    UnormChannels<true>(texels[2], t01);
+    UnormChannels<true>(texels[3], t11);
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) out[c] = Lerp(Lerp(t00[c], t10[c], x.frac), Lerp(t01[c], t11[c], x.frac), y.frac);
+    if (opaque) {
+        out[3] = _mm256_set1_ps(1.0f);
+    } else {
+        const __m256 a00 = UnormChannel<24>(texels[0]), a10 = UnormChannel<24>(texels[1]);
+        const __m256 a01 = UnormChannel<24>(texels[2]), a11 = UnormChannel<24>(texels[3]);
+        out[3] = Lerp(Lerp(a00, a10, x.frac), Lerp(a01, a11, x.frac), y.frac);
+    }
+}
+
 // The quad-uniform pass of an A8R8G8B8 / X8R8G8B8 texture (no sRGB):
 // levels level0 and level1 blended by frac, stored as channels (channel c
 // of lane l at channels[c * stride + l]) or, with channels null, as (r, g,

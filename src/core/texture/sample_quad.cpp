@@ -750,6 +750,78 @@ __attribute__((target("avx2"))) uint32_t UniformBytesBatch(const SamplerSetup& s
 }
 #endif
 
+#if SOFT9_SAMPLE_AVX2
+// The quads of `quads` (a subset of the batch's quadCount) that all read
+// level `level` bilinearly, through sample_avx2.h's pair pass: two quads
+// per register; a pair with one quad to sample reads that quad's lanes in
+// both halves (so no other lanes' coordinates are read) and stores one.
+// False (nothing written): MakePairLevel's cases.
+template <bool kOpaque>
+__attribute__((target("avx2"))) bool BilinearBytesBatch(const SamplerSetup& s, unsigned level, unsigned quadCount,
+                                                        uint32_t quads, const SampleBatchLanes& lanes) {
+    sample_avx2::PairLevel setup;
+    if (!sample_avx2::MakePairLevel(*s.texture, s.address, level, &setup)) return false;
+    const unsigned channelStride = lanes.channelStride, quadStride = lanes.quadStride;
+    for (unsigned q = 0; q < quadCount; q += 2) {
+        const unsigned pair = (quads >> q) & 3;
+        if (pair == 0) continue;
+        __m256 u, v;
+        if (pair == 3) {
+            u = _mm256_loadu_ps(lanes.u + 4 * q);
+            v = _mm256_loadu_ps(lanes.v + 4 * q);
+        } else {
+            const unsigned one = pair == 1 ? q : q + 1;
+            u = _mm256_broadcast_ps(reinterpret_cast<const __m128*>(lanes.u + 4 * one));
+            v = _mm256_broadcast_ps(reinterpret_cast<const __m128*>(lanes.v + 4 * one));
+        }
+        __m256 c[4];
+        sample_avx2::BilinearPair<kOpaque>(setup, u, v, c);
+        if (pair == 3 && quadStride == 4) {
+            // The shader's lane registers: the pair's lanes of a channel are adjacent.
+            float* out = lanes.out + q * quadStride;
+            for (unsigned k = 0; k < 4; ++k) _mm256_storeu_ps(out + k * channelStride, c[k]);
+            continue;
+        }
+        if (pair & 1) {
+            float* out = lanes.out + q * quadStride;
+            for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(out + k * channelStride, _mm256_castps256_ps128(c[k]));
+        }
+        if (pair & 2) {
+            float* out = lanes.out + (q + 1) * quadStride;
+            for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(out + k * channelStride, _mm256_extractf128_ps(c[k], 1));
+        }
+    }
+    return true;
+}
+
+// Whether the batch's uniform quads were all sampled by the pair pass
+// (A8R8G8B8 / X8R8G8B8 without sRGB, on AVX2): they must share one plan
+// and read one level (frac 0).
+template <class Fetcher>
+bool SampleBilinearBatch2D(const SamplerSetup& s, unsigned level, unsigned quadCount, uint32_t quads,
+                           const SampleBatchLanes& lanes) {
+    if constexpr (kByteFetch<Fetcher>) {
+        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
+        return !s.srgb && g_sampleAvx2.load(std::memory_order_relaxed) &&
+               BilinearBytesBatch<opaque>(s, level, quadCount, quads, lanes);
+    } else {
+        return false;
+    }
+}
+
+// Whether the plans of `quads` all read one level, its number in *level.
+inline bool OneLevelPlans(unsigned quadCount, uint32_t quads, const UniformPlan* plans, unsigned* level) {
+    bool found = false;
+    for (unsigned q = 0; q < quadCount; ++q) {
+        if (!((quads >> q) & 1)) continue;
+        if (plans[q].frac > 0.0f || (found && plans[q].level0 != *level)) return false;
+        *level = plans[q].level0;
+        found = true;
+    }
+    return found;
+}
+#endif
+
 // The uniform quads of a batch: AVX2's batch where it applies, the
 // per-quad SSE2 pass for the rest.
 template <class Fetcher>
@@ -899,10 +971,24 @@ void SampleQuadsChannelsImpl(const SamplerSetup& s, unsigned quadCount, uint32_t
 #if SOFT9_SAMPLE_SIMD
     if constexpr (Type == TextureType::Texture2D) {
         if (UniformSetup2D<Fetcher>(s)) {
-            UniformPlan plans[kSampleBatchQuads];
-            const uint32_t uniform = PlanUniformQuads(s, quadCount, quadMask, lodInput, lanes, plans);
-            SampleUniformBatch2D<Fetcher>(s, quadCount, uniform, plans, lanes);
-            rest &= ~uniform;
+#if SOFT9_SAMPLE_AVX2
+            // The LOD cannot matter: every quad reads MAXMIPLEVEL's level
+            // bilinearly (PlanUniformQuads' plan without the LOD).
+            if (!s.needsLod && SampleBilinearBatch2D<Fetcher>(s, s.firstLevel, quadCount, quadMask, lanes)) {
+                rest = 0;
+            } else
+#endif
+            {
+                UniformPlan plans[kSampleBatchQuads];
+                const uint32_t uniform = PlanUniformQuads(s, quadCount, quadMask, lodInput, lanes, plans);
+#if SOFT9_SAMPLE_AVX2
+                unsigned level = 0;
+                if (!(OneLevelPlans(quadCount, uniform, plans, &level) &&
+                      SampleBilinearBatch2D<Fetcher>(s, level, quadCount, uniform, lanes)))
+#endif
+                    SampleUniformBatch2D<Fetcher>(s, quadCount, uniform, plans, lanes);
+                rest &= ~uniform;
+            }
         }
     }
 #endif
