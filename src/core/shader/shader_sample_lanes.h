@@ -33,8 +33,10 @@ inline void SampleShaderLanes(const SamplerSetup* setup, uint32_t exec, const fl
         return;
     }
     // Quad q runs when any of its four lanes does.
-    uint32_t quads = 0;
-    for (unsigned q = 0; q < kSampleBatchQuads; ++q) quads |= ((exec >> (4 * q)) & 0xF) ? 1u << q : 0u;
+    // (Each nibble folded onto its low bit, then those bits gathered.)
+    static_assert(kSampleBatchQuads == 4, "four nibbles");
+    const uint32_t any = exec | (exec >> 1) | (exec >> 2) | (exec >> 3);
+    const uint32_t quads = (any & 1u) | ((any >> 3) & 2u) | ((any >> 6) & 4u) | ((any >> 9) & 8u);
     SampleQuadsChannels(*setup, kSampleBatchQuads, quads, mode, lanes);
 }
 

@@ -776,19 +776,27 @@ __attribute__((target("avx2"))) bool BilinearBytesBatch(const SamplerSetup& s, u
         }
         __m256 c[4];
         sample_avx2::BilinearPair<kOpaque>(setup, u, v, c);
+        float* const out = lanes.out + q * quadStride;
         if (pair == 3 && quadStride == 4) {
             // The shader's lane registers: the pair's lanes of a channel are adjacent.
-            float* out = lanes.out + q * quadStride;
-            for (unsigned k = 0; k < 4; ++k) _mm256_storeu_ps(out + k * channelStride, c[k]);
+            _mm256_storeu_ps(out, c[0]);
+            _mm256_storeu_ps(out + channelStride, c[1]);
+            _mm256_storeu_ps(out + 2 * channelStride, c[2]);
+            _mm256_storeu_ps(out + 3 * channelStride, c[3]);
             continue;
         }
         if (pair & 1) {
-            float* out = lanes.out + q * quadStride;
-            for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(out + k * channelStride, _mm256_castps256_ps128(c[k]));
+            _mm_storeu_ps(out, _mm256_castps256_ps128(c[0]));
+            _mm_storeu_ps(out + channelStride, _mm256_castps256_ps128(c[1]));
+            _mm_storeu_ps(out + 2 * channelStride, _mm256_castps256_ps128(c[2]));
+            _mm_storeu_ps(out + 3 * channelStride, _mm256_castps256_ps128(c[3]));
         }
         if (pair & 2) {
-            float* out = lanes.out + (q + 1) * quadStride;
-            for (unsigned k = 0; k < 4; ++k) _mm_storeu_ps(out + k * channelStride, _mm256_extractf128_ps(c[k], 1));
+            float* const second = out + quadStride;
+            _mm_storeu_ps(second, _mm256_extractf128_ps(c[0], 1));
+            _mm_storeu_ps(second + channelStride, _mm256_extractf128_ps(c[1], 1));
+            _mm_storeu_ps(second + 2 * channelStride, _mm256_extractf128_ps(c[2], 1));
+            _mm_storeu_ps(second + 3 * channelStride, _mm256_extractf128_ps(c[3], 1));
         }
     }
     return true;
@@ -1072,6 +1080,23 @@ void SampleQuadsChannels(const SamplerSetup& s, unsigned quadCount, uint32_t qua
         FillBatchNoTexture(quadCount, lanes);
         return;
     }
+#if SOFT9_SAMPLE_AVX2
+    if (s.oneLevelBilinear && g_sampleAvx2.load(std::memory_order_relaxed)) {
+        // SampleQuadsChannelsImpl's uniform case with the LOD that cannot
+        // matter, without the checks it makes on the way there.
+        const uint32_t all = (1u << quadCount) - 1;
+        const uint32_t quads = quadMask & all;
+        const bool done = s.fetch == TexelFetchKind::X8R8G8B8
+                              ? BilinearBytesBatch<true>(s, s.firstLevel, quadCount, quads, lanes)
+                              : BilinearBytesBatch<false>(s, s.firstLevel, quadCount, quads, lanes);
+        if (done) {
+            for (unsigned q = 0; quads != all && q < quadCount; ++q) {
+                if (!((quads >> q) & 1)) FillChannelsNoTexture(lanes.out + q * lanes.quadStride, lanes.channelStride);
+            }
+            return;
+        }
+    }
+#endif
     switch (s.fetch) {
         case TexelFetchKind::A8R8G8B8: return SampleQuadsChannelsFor<texel_fetch::A8R8G8B8>(s, quadCount, quadMask, lodInput, lanes);
         case TexelFetchKind::X8R8G8B8: return SampleQuadsChannelsFor<texel_fetch::X8R8G8B8>(s, quadCount, quadMask, lodInput, lanes);

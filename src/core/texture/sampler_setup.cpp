@@ -112,6 +112,11 @@ bool BuildSamplerSetup(const TextureView& texture, const SamplerStates& states, 
     s.baseSize[2] = float(std::max(top.depth, 1u));
     s.routine = PickSampleQuadRoutine(texture.type, s.fetch);
     s.channelsRoutine = PickSampleQuadChannelsRoutine(texture.type, s.fetch);
+    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
+    s.oneLevelBilinear = texture.type == TextureType::Texture2D && !s.needsLod && !s.srgb &&
+                         s.minFilter == FilterKind::Linear && s.magFilter == FilterKind::Linear &&
+                         (s.fetch == TexelFetchKind::A8R8G8B8 || s.fetch == TexelFetchKind::X8R8G8B8) &&
+                         vectorMode(s.address[0]) && vectorMode(s.address[1]);
     s.valid = true;
     *setup = s;
     return true;

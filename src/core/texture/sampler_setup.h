@@ -106,6 +106,11 @@ struct SamplerSetup {
     bool needsLod = true;
     // Format facts, looked up once.
     TexelFetchKind fetch = TexelFetchKind::Decoded;
+    // The batch entry's common case, decided once (SampleQuadsChannels
+    // goes straight to its pass): a 2-D A8R8G8B8 / X8R8G8B8 level without
+    // sRGB, read bilinearly whatever the LOD (MINFILTER = MAGFILTER =
+    // LINEAR, MIPFILTER NONE, no anisotropy) in WRAP or CLAMP on u and v.
+    bool oneLevelBilinear = false;
     unsigned blockWidth = 1, blockHeight = 1, bytesPerBlock = 4;
     const float* colorTable = nullptr;  // 256 entries: byte -> r/g/b value (linear or sRGB-decoded)
     const float* alphaTable = nullptr;  // 256 entries: byte / 255
