@@ -323,18 +323,17 @@ struct PairLevel {
 };
 
 // False: a case left to the other forms (an address mode other than WRAP
-// and CLAMP).
+// and CLAMP); *setup is filled in either way.
 SOFT9_AVX2_FUNCTION bool MakePairLevel(const TextureView& view, const AddressMode address[2], unsigned level,
                                        PairLevel* setup) {
-    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
-    if (!vectorMode(address[0]) || !vectorMode(address[1])) return false;
     const TextureLevelView& lv = view.levels[0][level];
     const int w = int(lv.width > 1 ? lv.width : 1), h = int(lv.height > 1 ? lv.height : 1);
     setup->base = lv.data;
     setup->x = MakeAxisPair(address[0], w, w);
     setup->y = MakeAxisPair(address[1], h, h);
     setup->pitch = _mm256_set1_epi32(int(lv.rowPitch));
-    return true;
+    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
+    return vectorMode(address[0]) && vectorMode(address[1]);
 }
 
 // sample_soa.h's ReduceAxis over eight lanes (WRAP: c - floor(c) for |c| <
@@ -351,39 +350,73 @@ SOFT9_AVX2_FUNCTION __m256 ReduceAxis8(AddressMode mode, __m256 x) {
     return _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(-1.0f)), _mm256_set1_ps(2.0f));
 }
 
-// The channels (r, g, b, a) of two quads' lanes at (u, v) on the level.
-template <bool kOpaque>
-SOFT9_AVX2_FUNCTION void BilinearPair(const PairLevel& level, __m256 u, __m256 v, __m256 out[4]) {
-    const Taps x = LinearTaps(level.x, ReduceAxis8(level.x.mode, u));
-    const Taps y = LinearTaps(level.y, ReduceAxis8(level.y.mode, v));
+// The four taps of two quads' lanes on one level, from the reduced
+// coordinates (ReduceAxis8), and their weights.
+struct PairTexels {
+    __m256i t[4];  // (x0, y0), (x1, y0), (x0, y1), (x1, y1)
+    __m256 fx, fy;
+};
+
+SOFT9_AVX2_FUNCTION PairTexels GatherPair(const PairLevel& level, __m256 ru, __m256 rv) {
+    PairTexels p;
+    const Taps x = LinearTaps(level.x, ru);
+    const Taps y = LinearTaps(level.y, rv);
     const __m256i row0 = _mm256_mullo_epi32(y.i0, level.pitch), row1 = _mm256_mullo_epi32(y.i1, level.pitch);
     const __m256i x0 = _mm256_slli_epi32(x.i0, 2), x1 = _mm256_slli_epi32(x.i1, 2);
-    const __m256i texels[4] = {Gather(level.base, _mm256_add_epi32(row0, x0)),
-                               Gather(level.base, _mm256_add_epi32(row0, x1)),
-                               Gather(level.base, _mm256_add_epi32(row1, x0)),
-                               Gather(level.base, _mm256_add_epi32(row1, x1))};
-    bool opaque = kOpaque;
-    if constexpr (!kOpaque) {
-        // As BlendQuad: taps whose alpha bytes are all 0xff blend to alpha 1.
-        const __m256i all = _mm256_and_si256(_mm256_and_si256(texels[0], texels[1]),
-                                             _mm256_and_si256(texels[2], texels[3]));
-        const unsigned ones = unsigned(_mm256_movemask_epi8(_mm256_cmpeq_epi8(all, _mm256_set1_epi8(-1))));
-        opaque = (ones & 0x88888888u) == 0x88888888u;
-    }
-    __m256 t00[4], t10[4], t01[4], t11[4];
-    UnormChannels<true>(texels[0], t00);
-    UnormChannels<true>(texels[1], t10);
-    UnormChannels<true>(texels[2], t01);
-    UnormChannels<true>(texels[3], t11);
-#pragma GCC unroll 3
-    for (int c = 0; c < 3; ++c) out[c] = Lerp(Lerp(t00[c], t10[c], x.frac), Lerp(t01[c], t11[c], x.frac), y.frac);
-    if (opaque) {
-        out[3] = _mm256_set1_ps(1.0f);
-    } else {
-        const __m256 a00 = UnormChannel<24>(texels[0]), a10 = UnormChannel<24>(texels[1]);
-        const __m256 a01 = UnormChannel<24>(texels[2]), a11 = UnormChannel<24>(texels[3]);
-        out[3] = Lerp(Lerp(a00, a10, x.frac), Lerp(a01, a11, x.frac), y.frac);
-    }
+    p.t[0] = Gather(level.base, _mm256_add_epi32(row0, x0));
+    p.t[1] = Gather(level.base, _mm256_add_epi32(row0, x1));
+    p.t[2] = Gather(level.base, _mm256_add_epi32(row1, x0));
+    p.t[3] = Gather(level.base, _mm256_add_epi32(row1, x1));
+    p.fx = x.frac;
+    p.fy = y.frac;
+    return p;
+}
+
+// Whether every alpha byte of the DWORDs AND-ed into `all` is 0xff.
+SOFT9_AVX2_FUNCTION bool OpaqueBytes(__m256i all) {
+    const unsigned ones = unsigned(_mm256_movemask_epi8(_mm256_cmpeq_epi8(all, _mm256_set1_epi8(-1))));
+    return (ones & 0x88888888u) == 0x88888888u;
+}
+
+SOFT9_AVX2_FUNCTION __m256i AndTexels(const PairTexels& p) {
+    return _mm256_and_si256(_mm256_and_si256(p.t[0], p.t[1]), _mm256_and_si256(p.t[2], p.t[3]));
+}
+
+// One channel (byte kShift / 8) of the level's bilinear blend: along x,
+// then y.
+template <int kShift>
+SOFT9_AVX2_FUNCTION __m256 PlaneChannel(const PairTexels& p) {
+    return Lerp(Lerp(UnormChannel<kShift>(p.t[0]), UnormChannel<kShift>(p.t[1]), p.fx),
+                Lerp(UnormChannel<kShift>(p.t[2]), UnormChannel<kShift>(p.t[3]), p.fx), p.fy);
+}
+
+// The channels (r, g, b, a) of two quads' lanes at (u, v) on the level. As
+// BlendQuad, taps whose alpha bytes are all 0xff blend to alpha 1.
+template <bool kOpaque>
+SOFT9_AVX2_FUNCTION void BilinearPair(const PairLevel& level, __m256 u, __m256 v, __m256 out[4]) {
+    const PairTexels p = GatherPair(level, ReduceAxis8(level.x.mode, u), ReduceAxis8(level.y.mode, v));
+    out[0] = PlaneChannel<16>(p);
+    out[1] = PlaneChannel<8>(p);
+    out[2] = PlaneChannel<0>(p);
+    out[3] = kOpaque || OpaqueBytes(AndTexels(p)) ? _mm256_set1_ps(1.0f) : PlaneChannel<24>(p);
+}
+
+// The same on two levels (a and b, in the same address modes), blended by
+// mip per lane (the weight of b): both levels' bilinear blends, then the
+// mip lerp, as BlendQuad's trilinear form. A lane whose mip is 0 keeps a's
+// value exactly (the texels are finite: a + 0 * (b - a) = a).
+template <bool kOpaque>
+SOFT9_AVX2_FUNCTION void TrilinearPair(const PairLevel& a, const PairLevel& b, __m256 u, __m256 v, __m256 mip,
+                                       __m256 out[4]) {
+    const __m256 ru = ReduceAxis8(a.x.mode, u), rv = ReduceAxis8(a.y.mode, v);
+    const PairTexels pa = GatherPair(a, ru, rv);
+    const PairTexels pb = GatherPair(b, ru, rv);
+    out[0] = Lerp(PlaneChannel<16>(pa), PlaneChannel<16>(pb), mip);
+    out[1] = Lerp(PlaneChannel<8>(pa), PlaneChannel<8>(pb), mip);
+    out[2] = Lerp(PlaneChannel<0>(pa), PlaneChannel<0>(pb), mip);
+    out[3] = kOpaque || OpaqueBytes(_mm256_and_si256(AndTexels(pa), AndTexels(pb)))
+                 ? _mm256_set1_ps(1.0f)
+                 : Lerp(PlaneChannel<24>(pa), PlaneChannel<24>(pb), mip);
 }
 
 // The quad-uniform pass of an A8R8G8B8 / X8R8G8B8 texture (no sRGB):

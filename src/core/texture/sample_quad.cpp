@@ -707,126 +707,140 @@ uint32_t PlanUniformQuads(const SamplerSetup& s, unsigned quadCount, uint32_t qu
 }
 
 #if SOFT9_SAMPLE_AVX2
-// The uniform quads of a batch through sample_avx2.h's three steps, each
-// over all the quads before the next. Returns the quads of `quads` it left
-// to the SSE2 pass (AddressQuad's cases).
-template <bool kOpaque>
-__attribute__((target("avx2"))) uint32_t UniformBytesBatch(const SamplerSetup& s, unsigned quadCount,
-                                                           uint32_t quads, const UniformPlan* plans,
-                                                           const SampleBatchLanes& lanes) {
-    sample_avx2::QuadTaps taps[kSampleBatchQuads];
-    uint32_t done = 0;
-    // The level setup of the last plan seen (the quads of a batch mostly
-    // read the same levels).
-    sample_avx2::LevelSetup setup;
-    bool haveSetup = false, setupUsable = false;
-    unsigned setupLevel0 = 0, setupLevel1 = 0;
-    bool setupTrilinear = false;
-    for (unsigned q = 0; q < quadCount; ++q) {
-        if (!((quads >> q) & 1)) continue;
-        const UniformPlan& plan = plans[q];
-        const bool trilinear = plan.frac > 0.0f;
-        if (!haveSetup || plan.level0 != setupLevel0 || trilinear != setupTrilinear ||
-            (trilinear && plan.level1 != setupLevel1)) {
-            setupUsable = sample_avx2::MakeLevelSetup(*s.texture, s.address, plan.level0, plan.level1, plan.frac, &setup);
-            haveSetup = true;
-            setupLevel0 = plan.level0, setupLevel1 = plan.level1, setupTrilinear = trilinear;
-        }
-        if (!setupUsable) continue;
-        sample_avx2::AddressQuadWith(setup, plan.frac, lanes.u + 4 * q, lanes.v + 4 * q, &taps[q]);
-        done |= 1u << q;
-    }
-    __m256i texels[kSampleBatchQuads][4];
-    for (unsigned q = 0; q < quadCount; ++q) {
-        if ((done >> q) & 1) sample_avx2::GatherQuad(taps[q], texels[q]);
-    }
-    for (unsigned q = 0; q < quadCount; ++q) {
-        if (!((done >> q) & 1)) continue;
-        __m128 out[4];
-        sample_avx2::BlendQuad<kOpaque>(taps[q], texels[q], out);
-        sample_avx2::StoreChannels(out, lanes.out + q * lanes.quadStride, lanes.channelStride);
-    }
-    return quads & ~done;
-}
-#endif
-
-#if SOFT9_SAMPLE_AVX2
-// The quads of `quads` (a subset of the batch's quadCount) that all read
-// level `level` bilinearly, through sample_avx2.h's pair pass: two quads
-// per register; a pair with one quad to sample reads that quad's lanes in
+// A pair of the batch's quads for sample_avx2.h's pair passes: `pair` bit
+// 0 for quad q, bit 1 for quad q + 1. One quad alone reads its lanes into
 // both halves (so no other lanes' coordinates are read) and stores one.
-// False (nothing written): MakePairLevel's cases.
+struct QuadPair {
+    unsigned q, pair;
+};
+
+[[gnu::always_inline]] inline __attribute__((target("avx2"))) void LoadPair(const float* c, QuadPair p, __m256* out) {
+    if (p.pair == 3) {
+        *out = _mm256_loadu_ps(c + 4 * p.q);
+    } else {
+        *out = _mm256_broadcast_ps(reinterpret_cast<const __m128*>(c + 4 * (p.pair == 1 ? p.q : p.q + 1)));
+    }
+}
+
+[[gnu::always_inline]] inline __attribute__((target("avx2"))) void StorePair(const __m256 c[4], QuadPair p,
+                                                                            const SampleBatchLanes& lanes) {
+    const unsigned channelStride = lanes.channelStride, quadStride = lanes.quadStride;
+    float* const out = lanes.out + p.q * quadStride;
+    if (p.pair == 3 && quadStride == 4) {
+        // The shader's lane registers: the pair's lanes of a channel are adjacent.
+        _mm256_storeu_ps(out, c[0]);
+        _mm256_storeu_ps(out + channelStride, c[1]);
+        _mm256_storeu_ps(out + 2 * channelStride, c[2]);
+        _mm256_storeu_ps(out + 3 * channelStride, c[3]);
+        return;
+    }
+    if (p.pair & 1) {
+        _mm_storeu_ps(out, _mm256_castps256_ps128(c[0]));
+        _mm_storeu_ps(out + channelStride, _mm256_castps256_ps128(c[1]));
+        _mm_storeu_ps(out + 2 * channelStride, _mm256_castps256_ps128(c[2]));
+        _mm_storeu_ps(out + 3 * channelStride, _mm256_castps256_ps128(c[3]));
+    }
+    if (p.pair & 2) {
+        float* const second = out + quadStride;
+        _mm_storeu_ps(second, _mm256_extractf128_ps(c[0], 1));
+        _mm_storeu_ps(second + channelStride, _mm256_extractf128_ps(c[1], 1));
+        _mm_storeu_ps(second + 2 * channelStride, _mm256_extractf128_ps(c[2], 1));
+        _mm_storeu_ps(second + 3 * channelStride, _mm256_extractf128_ps(c[3], 1));
+    }
+}
+
+// The quads of `quads` (a subset of the batch's quadCount) that all read
+// level `level` bilinearly, through sample_avx2.h's BilinearPair. False
+// (nothing written): MakePairLevel's cases.
 template <bool kOpaque>
 __attribute__((target("avx2"))) bool BilinearBytesBatch(const SamplerSetup& s, unsigned level, unsigned quadCount,
                                                         uint32_t quads, const SampleBatchLanes& lanes) {
     sample_avx2::PairLevel setup;
     if (!sample_avx2::MakePairLevel(*s.texture, s.address, level, &setup)) return false;
-    const unsigned channelStride = lanes.channelStride, quadStride = lanes.quadStride;
     for (unsigned q = 0; q < quadCount; q += 2) {
-        const unsigned pair = (quads >> q) & 3;
-        if (pair == 0) continue;
-        __m256 u, v;
-        if (pair == 3) {
-            u = _mm256_loadu_ps(lanes.u + 4 * q);
-            v = _mm256_loadu_ps(lanes.v + 4 * q);
-        } else {
-            const unsigned one = pair == 1 ? q : q + 1;
-            u = _mm256_broadcast_ps(reinterpret_cast<const __m128*>(lanes.u + 4 * one));
-            v = _mm256_broadcast_ps(reinterpret_cast<const __m128*>(lanes.v + 4 * one));
-        }
-        __m256 c[4];
+        const QuadPair p{q, (quads >> q) & 3};
+        if (p.pair == 0) continue;
+        __m256 u, v, c[4];
+        LoadPair(lanes.u, p, &u);
+        LoadPair(lanes.v, p, &v);
         sample_avx2::BilinearPair<kOpaque>(setup, u, v, c);
-        float* const out = lanes.out + q * quadStride;
-        if (pair == 3 && quadStride == 4) {
-            // The shader's lane registers: the pair's lanes of a channel are adjacent.
-            _mm256_storeu_ps(out, c[0]);
-            _mm256_storeu_ps(out + channelStride, c[1]);
-            _mm256_storeu_ps(out + 2 * channelStride, c[2]);
-            _mm256_storeu_ps(out + 3 * channelStride, c[3]);
-            continue;
-        }
-        if (pair & 1) {
-            _mm_storeu_ps(out, _mm256_castps256_ps128(c[0]));
-            _mm_storeu_ps(out + channelStride, _mm256_castps256_ps128(c[1]));
-            _mm_storeu_ps(out + 2 * channelStride, _mm256_castps256_ps128(c[2]));
-            _mm_storeu_ps(out + 3 * channelStride, _mm256_castps256_ps128(c[3]));
-        }
-        if (pair & 2) {
-            float* const second = out + quadStride;
-            _mm_storeu_ps(second, _mm256_extractf128_ps(c[0], 1));
-            _mm_storeu_ps(second + channelStride, _mm256_extractf128_ps(c[1], 1));
-            _mm_storeu_ps(second + 2 * channelStride, _mm256_extractf128_ps(c[2], 1));
-            _mm_storeu_ps(second + 3 * channelStride, _mm256_extractf128_ps(c[3], 1));
-        }
+        StorePair(c, p, lanes);
     }
     return true;
 }
 
-// Whether the batch's uniform quads were all sampled by the pair pass
-// (A8R8G8B8 / X8R8G8B8 without sRGB, on AVX2): they must share one plan
-// and read one level (frac 0).
-template <class Fetcher>
-bool SampleBilinearBatch2D(const SamplerSetup& s, unsigned level, unsigned quadCount, uint32_t quads,
-                           const SampleBatchLanes& lanes) {
-    if constexpr (kByteFetch<Fetcher>) {
-        constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
-        return !s.srgb && g_sampleAvx2.load(std::memory_order_relaxed) &&
-               BilinearBytesBatch<opaque>(s, level, quadCount, quads, lanes);
-    } else {
-        return false;
-    }
+// The uniform quads of a batch, each with its plan: BilinearPair where the
+// plan reads one level (frac not above 0), TrilinearPair where it blends
+// two; the two quads of a pair share a register where their plans read
+// the same levels the same way. False (nothing written): MakePairLevel's
+// cases.
+// The setup of `level` in *setup, made unless *made says it holds it
+// (made[0]: whether it holds one, made[1]: its level).
+[[gnu::always_inline]] inline __attribute__((target("avx2"))) bool SetUpLevel(const SamplerSetup& s, unsigned level,
+                                                                             sample_avx2::PairLevel* setup,
+                                                                             unsigned made[2]) {
+    if (made[0] && made[1] == level) return true;
+    made[0] = 1;
+    made[1] = level;
+    return sample_avx2::MakePairLevel(*s.texture, s.address, level, setup);
 }
 
-// Whether the plans of `quads` all read one level, its number in *level.
-inline bool OneLevelPlans(unsigned quadCount, uint32_t quads, const UniformPlan* plans, unsigned* level) {
-    bool found = false;
-    for (unsigned q = 0; q < quadCount; ++q) {
-        if (!((quads >> q) & 1)) continue;
-        if (plans[q].frac > 0.0f || (found && plans[q].level0 != *level)) return false;
-        *level = plans[q].level0;
-        found = true;
+// The levels' setups of a planned batch (a: level0, b: level1), kept from
+// pair to pair (a batch's quads mostly read the same levels).
+struct PairLevels {
+    sample_avx2::PairLevel a, b{};  // (b zeroed: GCC cannot see that SetUpLevel fills it before use)
+    unsigned madeA[2] = {0, 0}, madeB[2] = {0, 0};  // SetUpLevel's
+};
+
+// One pair under its plan (the plans of its quads read the same levels the
+// same way); the address modes passed MakePairLevel.
+template <bool kOpaque>
+[[gnu::always_inline]] inline __attribute__((target("avx2"))) void PlannedPair(const SamplerSetup& s, QuadPair p,
+                                                                              const UniformPlan* plans,
+                                                                              PairLevels* levels,
+                                                                              const SampleBatchLanes& lanes) {
+    const UniformPlan& plan = plans[p.pair == 2 ? p.q + 1 : p.q];
+    __m256 u, v, c[4];
+    LoadPair(lanes.u, p, &u);
+    LoadPair(lanes.v, p, &v);
+    SetUpLevel(s, plan.level0, &levels->a, levels->madeA);
+    if (plan.frac > 0.0f) {
+        SetUpLevel(s, plan.level1, &levels->b, levels->madeB);
+        const __m256 mip = p.pair == 3 ? _mm256_set_m128(_mm_set1_ps(plans[p.q + 1].frac), _mm_set1_ps(plan.frac))
+                                       : _mm256_set1_ps(plan.frac);
+        sample_avx2::TrilinearPair<kOpaque>(levels->a, levels->b, u, v, mip, c);
+    } else {
+        sample_avx2::BilinearPair<kOpaque>(levels->a, u, v, c);
     }
-    return found;
+    StorePair(c, p, lanes);
+}
+
+// The uniform quads of a batch, each with its plan: BilinearPair where the
+// plan reads one level (frac not above 0), TrilinearPair where it blends
+// two; the two quads of a pair share a register where their plans read
+// the same levels the same way. False (nothing written): MakePairLevel's
+// cases.
+template <bool kOpaque>
+__attribute__((target("avx2"))) bool PlannedBytesBatch(const SamplerSetup& s, unsigned quadCount, uint32_t quads,
+                                                       const UniformPlan* plans, const SampleBatchLanes& lanes) {
+    if (quads == 0) return true;
+    PairLevels levels;
+    if (!SetUpLevel(s, plans[__builtin_ctz(quads)].level0, &levels.a, levels.madeA)) return false;
+    for (unsigned q = 0; q < quadCount; q += 2) {
+        const unsigned pair = (quads >> q) & 3;
+        if (pair == 0) continue;
+        if (pair == 3) {
+            const UniformPlan &x = plans[q], &y = plans[q + 1];
+            const bool trilinear = x.frac > 0.0f;
+            if (x.level0 != y.level0 || trilinear != (y.frac > 0.0f) || (trilinear && x.level1 != y.level1)) {
+                PlannedPair<kOpaque>(s, {q, 1}, plans, &levels, lanes);
+                PlannedPair<kOpaque>(s, {q, 2}, plans, &levels, lanes);
+                continue;
+            }
+        }
+        PlannedPair<kOpaque>(s, {q, pair}, plans, &levels, lanes);
+    }
+    return true;
 }
 #endif
 
@@ -838,8 +852,9 @@ void SampleUniformBatch2D(const SamplerSetup& s, unsigned quadCount, uint32_t qu
 #if SOFT9_SAMPLE_AVX2
     if constexpr (kByteFetch<Fetcher>) {
         constexpr bool opaque = std::is_same_v<Fetcher, texel_fetch::X8R8G8B8>;
-        if (!s.srgb && g_sampleAvx2.load(std::memory_order_relaxed)) {
-            quads = UniformBytesBatch<opaque>(s, quadCount, quads, plans, lanes);
+        if (!s.srgb && g_sampleAvx2.load(std::memory_order_relaxed) &&
+            PlannedBytesBatch<opaque>(s, quadCount, quads, plans, lanes)) {
+            return;
         }
     }
 #endif
@@ -979,24 +994,10 @@ void SampleQuadsChannelsImpl(const SamplerSetup& s, unsigned quadCount, uint32_t
 #if SOFT9_SAMPLE_SIMD
     if constexpr (Type == TextureType::Texture2D) {
         if (UniformSetup2D<Fetcher>(s)) {
-#if SOFT9_SAMPLE_AVX2
-            // The LOD cannot matter: every quad reads MAXMIPLEVEL's level
-            // bilinearly (PlanUniformQuads' plan without the LOD).
-            if (!s.needsLod && SampleBilinearBatch2D<Fetcher>(s, s.firstLevel, quadCount, quadMask, lanes)) {
-                rest = 0;
-            } else
-#endif
-            {
-                UniformPlan plans[kSampleBatchQuads];
-                const uint32_t uniform = PlanUniformQuads(s, quadCount, quadMask, lodInput, lanes, plans);
-#if SOFT9_SAMPLE_AVX2
-                unsigned level = 0;
-                if (!(OneLevelPlans(quadCount, uniform, plans, &level) &&
-                      SampleBilinearBatch2D<Fetcher>(s, level, quadCount, uniform, lanes)))
-#endif
-                    SampleUniformBatch2D<Fetcher>(s, quadCount, uniform, plans, lanes);
-                rest &= ~uniform;
-            }
+            UniformPlan plans[kSampleBatchQuads];
+            const uint32_t uniform = PlanUniformQuads(s, quadCount, quadMask, lodInput, lanes, plans);
+            SampleUniformBatch2D<Fetcher>(s, quadCount, uniform, plans, lanes);
+            rest &= ~uniform;
         }
     }
 #endif
