@@ -357,16 +357,39 @@ struct PairTexels {
     __m256 fx, fy;
 };
 
+// The DWORDs at offset and offset + 4 of the eight lanes: left and right.
+// The 8-byte reads go in lane order (0, 1, 4, 5) and (2, 3, 6, 7), so that
+// one SHUFPS per tap puts the lanes back in order.
+SOFT9_AVX2_FUNCTION void GatherAdjacent(const uint8_t* base, __m256i offset, __m256i* left, __m256i* right) {
+    const __m256i order = _mm256_permutevar8x32_epi32(offset, _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
+    const auto* pairs = reinterpret_cast<const long long*>(base);
+    const __m256 a = _mm256_castsi256_ps(_mm256_i32gather_epi64(pairs, _mm256_castsi256_si128(order), 1));
+    const __m256 b = _mm256_castsi256_ps(_mm256_i32gather_epi64(pairs, _mm256_extracti128_si256(order, 1), 1));
+    *left = _mm256_castps_si256(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0)));
+    *right = _mm256_castps_si256(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1)));
+}
+
 SOFT9_AVX2_FUNCTION PairTexels GatherPair(const PairLevel& level, __m256 ru, __m256 rv) {
     PairTexels p;
     const Taps x = LinearTaps(level.x, ru);
     const Taps y = LinearTaps(level.y, rv);
     const __m256i row0 = _mm256_mullo_epi32(y.i0, level.pitch), row1 = _mm256_mullo_epi32(y.i1, level.pitch);
-    const __m256i x0 = _mm256_slli_epi32(x.i0, 2), x1 = _mm256_slli_epi32(x.i1, 2);
-    p.t[0] = Gather(level.base, _mm256_add_epi32(row0, x0));
-    p.t[1] = Gather(level.base, _mm256_add_epi32(row0, x1));
-    p.t[2] = Gather(level.base, _mm256_add_epi32(row1, x0));
-    p.t[3] = Gather(level.base, _mm256_add_epi32(row1, x1));
+    const __m256i x0 = _mm256_slli_epi32(x.i0, 2);
+    const __m256i at0 = _mm256_add_epi32(row0, x0), at1 = _mm256_add_epi32(row1, x0);
+    const __m256i adjacent = _mm256_cmpeq_epi32(x.i1, _mm256_add_epi32(x.i0, _mm256_set1_epi32(1)));
+    if (_mm256_movemask_epi8(adjacent) == -1) {
+        // x1 = x0 + 1 in every lane: each lane's two taps of a row are one
+        // 8-byte read (inside the row, as x0 + 1 is), half the gathered
+        // elements (gathers dominate this pass's cycles).
+        GatherAdjacent(level.base, at0, &p.t[0], &p.t[1]);
+        GatherAdjacent(level.base, at1, &p.t[2], &p.t[3]);
+    } else {
+        const __m256i x1 = _mm256_slli_epi32(x.i1, 2);
+        p.t[0] = Gather(level.base, at0);
+        p.t[1] = Gather(level.base, _mm256_add_epi32(row0, x1));
+        p.t[2] = Gather(level.base, at1);
+        p.t[3] = Gather(level.base, _mm256_add_epi32(row1, x1));
+    }
     p.fx = x.frac;
     p.fy = y.frac;
     return p;
