@@ -17,6 +17,11 @@
 // Taps are read with VPGATHERDD (32-bit offsets from one base: level 1's
 // offsets include its distance from level 0, so the caller checks that it
 // fits).
+//
+// The batch entry's pair passes (BilinearPair, TrilinearPair) instead hold
+// two quads in the eight lanes (quad 2p in lanes 0-3, 2p + 1 in lanes 4-7),
+// each axis and level in registers of its own, and read a row's two taps
+// as one 8-byte gather element where x1 = x0 + 1 in every lane.
 #pragma once
 
 #include "core/format/texel_codec.h"
@@ -131,10 +136,8 @@ SOFT9_AVX2_FUNCTION __m256i Gather(const uint8_t* base, __m256i offset) {
     return _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), offset, 1);
 }
 
-// A quad's work split in three steps, so that a batch of quads can run
-// each step over all of them before the next (sample_quad.cpp's batch
-// entry): the independent quads' address chains, gathers and conversions
-// then overlap instead of each gather waiting on its own quad's addresses.
+// One quad's work (UniformBytes, the per-quad entries; the batch entry
+// uses the pair passes below) in three steps:
 //  1. AddressQuad: the address arithmetic, giving the taps' 32-bit offsets
 //     from one base and the weights (MakeLevelSetup the part that depends
 //     on the levels only, AddressQuadWith the quad's own);

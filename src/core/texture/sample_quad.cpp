@@ -6,9 +6,10 @@
 // 2-D case (one LOD for the quad, LINEAR filters) runs sample_soa.h's
 // channel-split SSE2 pass or, on CPUs with AVX2, sample_avx2.h's; both
 // give the general path's bits. The batch entry (SampleQuadsChannels) runs
-// that case over up to four quads step by step (the plans of all, with the
-// LOD in SSE2 lanes, then the addresses of all, the gathers, the blends),
-// so that the quads' independent work overlaps; every other quad goes
+// that case over up to four quads: the plans of all (the LOD in SSE2
+// lanes; none where the LOD cannot matter, SamplerSetup::oneLevelBilinear),
+// then, on AVX2, two quads per register (sample_avx2.h's pair passes),
+// with the levels' setups kept from pair to pair; every other quad goes
 // through the per-quad routine.
 #include "core/texture/sample_quad.h"
 

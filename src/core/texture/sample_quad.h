@@ -98,10 +98,10 @@ inline void SampleQuadLodChannels(const SamplerSetup& s, const float u[4], const
 }
 
 // A batch of up to kSampleBatchQuads quads at once: the bits of
-// SampleQuad*Channels on each quad, with the quads' work interleaved so
-// that it overlaps (the common 2-D case works out every quad's level plan,
-// then every quad's addresses, then the gathers, then the blends, instead
-// of each quad's gathers waiting on its own addresses).
+// SampleQuad*Channels on each quad, with the quads' work shared where it
+// can be (the common 2-D case works out every quad's level plan first,
+// then samples two quads per register, the per-call and per-quad work
+// around the filter done once per batch or pair).
 constexpr unsigned kSampleBatchQuads = 4;
 
 // The lanes of a batch: quad q's lane l (the lanes of SampleQuad) at [4 * q
