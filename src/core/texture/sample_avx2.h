@@ -17,6 +17,11 @@
 // Taps are read with VPGATHERDD (32-bit offsets from one base: level 1's
 // offsets include its distance from level 0, so the caller checks that it
 // fits).
+//
+// The batch entry's pair passes (BilinearPair, TrilinearPair) instead hold
+// two quads in the eight lanes (quad 2p in lanes 0-3, 2p + 1 in lanes 4-7),
+// each axis and level in registers of its own, and read a row's two taps
+// as one 8-byte gather element where x1 = x0 + 1 in every lane.
 #pragma once
 
 #include "core/format/texel_codec.h"
@@ -131,10 +136,8 @@ SOFT9_AVX2_FUNCTION __m256i Gather(const uint8_t* base, __m256i offset) {
     return _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), offset, 1);
 }
 
-// A quad's work split in three steps, so that a batch of quads can run
-// each step over all of them before the next (sample_quad.cpp's batch
-// entry): the independent quads' address chains, gathers and conversions
-// then overlap instead of each gather waiting on its own quad's addresses.
+// One quad's work (UniformBytes, the per-quad entries; the batch entry
+// uses the pair passes below) in three steps:
 //  1. AddressQuad: the address arithmetic, giving the taps' 32-bit offsets
 //     from one base and the weights (MakeLevelSetup the part that depends
 //     on the levels only, AddressQuadWith the quad's own);
@@ -304,6 +307,142 @@ SOFT9_AVX2_FUNCTION void StoreChannels(const __m128 out[4], float* channels, uns
     _mm_storeu_ps(channels + stride, out[1]);
     _mm_storeu_ps(channels + 2 * stride, out[2]);
     _mm_storeu_ps(channels + 3 * stride, out[3]);
+}
+
+// The bilinear pass over a batch whose quads all read one level (always
+// so where the LOD cannot matter): two quads per register, quad 2p in
+// lanes 0-3 and quad 2p + 1 in lanes 4-7, each axis in its own registers
+// (so u and v may differ in mode), the four taps (x0, y0), (x1, y0), (x0,
+// y1), (x1, y1) blended along x (fx), then y (fy). Each lane goes through
+// the operations of the one-quad forms in the same order (ReduceAxis,
+// LinearTaps, the nested lerps), so the bits are theirs; what this saves
+// is the per-quad work around them (half the reductions and address
+// steps, no tap records kept between steps, one store per channel and
+// pair where the quads' channels are adjacent).
+struct PairLevel {
+    const uint8_t* base;
+    AxisPair x, y;  // the level's width (x) and height (y) in both halves
+    __m256i pitch;
+};
+
+// False: a case left to the other forms (an address mode other than WRAP
+// and CLAMP); *setup is filled in either way.
+SOFT9_AVX2_FUNCTION bool MakePairLevel(const TextureView& view, const AddressMode address[2], unsigned level,
+                                       PairLevel* setup) {
+    const TextureLevelView& lv = view.levels[0][level];
+    const int w = int(lv.width > 1 ? lv.width : 1), h = int(lv.height > 1 ? lv.height : 1);
+    setup->base = lv.data;
+    setup->x = MakeAxisPair(address[0], w, w);
+    setup->y = MakeAxisPair(address[1], h, h);
+    setup->pitch = _mm256_set1_epi32(int(lv.rowPitch));
+    const auto vectorMode = [](AddressMode m) { return m == AddressMode::Wrap || m == AddressMode::Clamp; };
+    return vectorMode(address[0]) && vectorMode(address[1]);
+}
+
+// sample_soa.h's ReduceAxis over eight lanes (WRAP: c - floor(c) for |c| <
+// 2^23, else 0; CLAMP: MAXPS / MINPS to [-1, 2]).
+SOFT9_AVX2_FUNCTION __m256 ReduceAxis8(AddressMode mode, __m256 x) {
+    if (mode == AddressMode::Wrap) {
+        const __m256 magnitude = _mm256_and_ps(x, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)));
+        const __m256 small = _mm256_cmp_ps(magnitude, _mm256_set1_ps(8388608.0f), _CMP_LT_OQ);
+        // sample_simd::FloorSmall: trunc(x), minus 1 where it lies above x.
+        const __m256 t = _mm256_cvtepi32_ps(_mm256_cvttps_epi32(x));
+        const __m256 floor = _mm256_sub_ps(t, _mm256_and_ps(_mm256_cmp_ps(t, x, _CMP_GT_OQ), _mm256_set1_ps(1.0f)));
+        return _mm256_and_ps(small, _mm256_sub_ps(x, floor));
+    }
+    return _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(-1.0f)), _mm256_set1_ps(2.0f));
+}
+
+// The four taps of two quads' lanes on one level, from the reduced
+// coordinates (ReduceAxis8), and their weights.
+struct PairTexels {
+    __m256i t[4];  // (x0, y0), (x1, y0), (x0, y1), (x1, y1)
+    __m256 fx, fy;
+};
+
+// The DWORDs at offset and offset + 4 of the eight lanes: left and right.
+// The 8-byte reads go in lane order (0, 1, 4, 5) and (2, 3, 6, 7), so that
+// one SHUFPS per tap puts the lanes back in order.
+SOFT9_AVX2_FUNCTION void GatherAdjacent(const uint8_t* base, __m256i offset, __m256i* left, __m256i* right) {
+    const __m256i order = _mm256_permutevar8x32_epi32(offset, _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
+    const auto* pairs = reinterpret_cast<const long long*>(base);
+    const __m256 a = _mm256_castsi256_ps(_mm256_i32gather_epi64(pairs, _mm256_castsi256_si128(order), 1));
+    const __m256 b = _mm256_castsi256_ps(_mm256_i32gather_epi64(pairs, _mm256_extracti128_si256(order, 1), 1));
+    *left = _mm256_castps_si256(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0)));
+    *right = _mm256_castps_si256(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1)));
+}
+
+SOFT9_AVX2_FUNCTION PairTexels GatherPair(const PairLevel& level, __m256 ru, __m256 rv) {
+    PairTexels p;
+    const Taps x = LinearTaps(level.x, ru);
+    const Taps y = LinearTaps(level.y, rv);
+    const __m256i row0 = _mm256_mullo_epi32(y.i0, level.pitch), row1 = _mm256_mullo_epi32(y.i1, level.pitch);
+    const __m256i x0 = _mm256_slli_epi32(x.i0, 2);
+    const __m256i at0 = _mm256_add_epi32(row0, x0), at1 = _mm256_add_epi32(row1, x0);
+    const __m256i adjacent = _mm256_cmpeq_epi32(x.i1, _mm256_add_epi32(x.i0, _mm256_set1_epi32(1)));
+    if (_mm256_movemask_epi8(adjacent) == -1) {
+        // x1 = x0 + 1 in every lane: each lane's two taps of a row are one
+        // 8-byte read (inside the row, as x0 + 1 is), half the gathered
+        // elements (gathers dominate this pass's cycles).
+        GatherAdjacent(level.base, at0, &p.t[0], &p.t[1]);
+        GatherAdjacent(level.base, at1, &p.t[2], &p.t[3]);
+    } else {
+        const __m256i x1 = _mm256_slli_epi32(x.i1, 2);
+        p.t[0] = Gather(level.base, at0);
+        p.t[1] = Gather(level.base, _mm256_add_epi32(row0, x1));
+        p.t[2] = Gather(level.base, at1);
+        p.t[3] = Gather(level.base, _mm256_add_epi32(row1, x1));
+    }
+    p.fx = x.frac;
+    p.fy = y.frac;
+    return p;
+}
+
+// Whether every alpha byte of the DWORDs AND-ed into `all` is 0xff.
+SOFT9_AVX2_FUNCTION bool OpaqueBytes(__m256i all) {
+    const unsigned ones = unsigned(_mm256_movemask_epi8(_mm256_cmpeq_epi8(all, _mm256_set1_epi8(-1))));
+    return (ones & 0x88888888u) == 0x88888888u;
+}
+
+SOFT9_AVX2_FUNCTION __m256i AndTexels(const PairTexels& p) {
+    return _mm256_and_si256(_mm256_and_si256(p.t[0], p.t[1]), _mm256_and_si256(p.t[2], p.t[3]));
+}
+
+// One channel (byte kShift / 8) of the level's bilinear blend: along x,
+// then y.
+template <int kShift>
+SOFT9_AVX2_FUNCTION __m256 PlaneChannel(const PairTexels& p) {
+    return Lerp(Lerp(UnormChannel<kShift>(p.t[0]), UnormChannel<kShift>(p.t[1]), p.fx),
+                Lerp(UnormChannel<kShift>(p.t[2]), UnormChannel<kShift>(p.t[3]), p.fx), p.fy);
+}
+
+// The channels (r, g, b, a) of two quads' lanes at (u, v) on the level. As
+// BlendQuad, taps whose alpha bytes are all 0xff blend to alpha 1.
+template <bool kOpaque>
+SOFT9_AVX2_FUNCTION void BilinearPair(const PairLevel& level, __m256 u, __m256 v, __m256 out[4]) {
+    const PairTexels p = GatherPair(level, ReduceAxis8(level.x.mode, u), ReduceAxis8(level.y.mode, v));
+    out[0] = PlaneChannel<16>(p);
+    out[1] = PlaneChannel<8>(p);
+    out[2] = PlaneChannel<0>(p);
+    out[3] = kOpaque || OpaqueBytes(AndTexels(p)) ? _mm256_set1_ps(1.0f) : PlaneChannel<24>(p);
+}
+
+// The same on two levels (a and b, in the same address modes), blended by
+// mip per lane (the weight of b): both levels' bilinear blends, then the
+// mip lerp, as BlendQuad's trilinear form. A lane whose mip is 0 keeps a's
+// value exactly (the texels are finite: a + 0 * (b - a) = a).
+template <bool kOpaque>
+SOFT9_AVX2_FUNCTION void TrilinearPair(const PairLevel& a, const PairLevel& b, __m256 u, __m256 v, __m256 mip,
+                                       __m256 out[4]) {
+    const __m256 ru = ReduceAxis8(a.x.mode, u), rv = ReduceAxis8(a.y.mode, v);
+    const PairTexels pa = GatherPair(a, ru, rv);
+    const PairTexels pb = GatherPair(b, ru, rv);
+    out[0] = Lerp(PlaneChannel<16>(pa), PlaneChannel<16>(pb), mip);
+    out[1] = Lerp(PlaneChannel<8>(pa), PlaneChannel<8>(pb), mip);
+    out[2] = Lerp(PlaneChannel<0>(pa), PlaneChannel<0>(pb), mip);
+    out[3] = kOpaque || OpaqueBytes(_mm256_and_si256(AndTexels(pa), AndTexels(pb)))
+                 ? _mm256_set1_ps(1.0f)
+                 : Lerp(PlaneChannel<24>(pa), PlaneChannel<24>(pb), mip);
 }
 
 // The quad-uniform pass of an A8R8G8B8 / X8R8G8B8 texture (no sRGB):
