@@ -12,6 +12,8 @@
 
 #if defined(__SSE2__)
 
+#include "core/raster/depth_stencil_pixel.h"
+
 #include <emmintrin.h>
 
 #include <cstdint>
@@ -39,29 +41,6 @@ inline __m128i Holds(__m128i code, __m128i stored) {
     else if constexpr (Func == D3DCMP_NOTEQUAL) return _mm_xor_si128(_mm_cmpeq_epi32(code, stored), ones);
     else if constexpr (Func == D3DCMP_GREATEREQUAL) return _mm_xor_si128(_mm_cmpgt_epi32(stored, code), ones);
     else return ones;
-}
-
-template <unsigned Bytes>
-inline uint32_t LoadOne(const uint8_t* p) {
-    if constexpr (Bytes == 2) {
-        uint16_t v;
-        std::memcpy(&v, p, 2);
-        return v;
-    } else {
-        uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-    }
-}
-
-template <unsigned Bytes>
-inline void StoreOne(uint8_t* p, uint32_t v) {
-    if constexpr (Bytes == 2) {
-        const uint16_t narrow = uint16_t(v);
-        std::memcpy(p, &narrow, 2);
-    } else {
-        std::memcpy(p, &v, 4);
-    }
 }
 
 // The quad's four pixels (i: dx = i & 1, dy = i >> 1) as 32-bit lanes.
@@ -112,7 +91,7 @@ QuadMask RunDepthOnlyQuad(const DepthStencilSetup& setup, unsigned x, unsigned y
         alignas(16) uint32_t lanes[4];
         uint8_t* const rows[2] = {row0, row1};
         for (unsigned i = 0; i < kQuadPixels; ++i)
-            lanes[i] = ((live >> i) & 1u) ? LoadOne<L::kBytes>(rows[i >> 1] + (i & 1) * L::kBytes) : 0u;
+            lanes[i] = ((live >> i) & 1u) ? depth_stencil_pixel::Load<L::kBytes>(rows[i >> 1] + (i & 1) * L::kBytes) : 0u;
         pixel = _mm_load_si128(reinterpret_cast<const __m128i*>(lanes));
     }
     const __m128 z = _mm_min_ps(_mm_max_ps(_mm_add_ps(_mm_loadu_ps(depth), _mm_set1_ps(depthOffset)),
@@ -139,7 +118,7 @@ QuadMask RunDepthOnlyQuad(const DepthStencilSetup& setup, unsigned x, unsigned y
             _mm_store_si128(reinterpret_cast<__m128i*>(lanes), updated);
             uint8_t* const rows[2] = {row0, row1};
             for (unsigned i = 0; i < kQuadPixels; ++i) {
-                if ((passed >> i) & 1u) StoreOne<L::kBytes>(rows[i >> 1] + (i & 1) * L::kBytes, lanes[i]);
+                if ((passed >> i) & 1u) depth_stencil_pixel::Store<L::kBytes>(rows[i >> 1] + (i & 1) * L::kBytes, lanes[i]);
             }
         }
     }

@@ -1,6 +1,7 @@
 #include "core/raster/depth_stencil_test.h"
 
 #include "core/raster/depth_only_quad.h"
+#include "core/raster/depth_stencil_pixel.h"
 
 #include <cmath>
 #include <cstring>
@@ -78,33 +79,6 @@ uint32_t EncodeDepth(float z) {
     }
 }
 
-template <unsigned Bytes>
-uint32_t LoadPixel(const uint8_t* p) {
-    if constexpr (Bytes == 1) {
-        return *p;
-    } else if constexpr (Bytes == 2) {
-        uint16_t v;
-        std::memcpy(&v, p, 2);
-        return v;
-    } else {
-        uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-    }
-}
-
-template <unsigned Bytes>
-void StorePixel(uint8_t* p, uint32_t v) {
-    if constexpr (Bytes == 1) {
-        *p = uint8_t(v);
-    } else if constexpr (Bytes == 2) {
-        const uint16_t narrow = uint16_t(v);
-        std::memcpy(p, &narrow, 2);
-    } else {
-        std::memcpy(p, &v, 4);
-    }
-}
-
 // Overwrites result[i] with op[i] where bit i of mask is set.
 inline void Select(QuadMask mask, const uint32_t* op, uint32_t* result) {
     for (unsigned i = 0; i < kQuadPixels; ++i) result[i] = ((mask >> i) & 1u) ? op[i] : result[i];
@@ -118,12 +92,12 @@ QuadMask RunDepthStencilQuad(const DepthStencilSetup& setup, unsigned x, unsigne
     uint32_t pixel[kQuadPixels];
     if (live == kFullQuad) {
         for (unsigned i = 0; i < kQuadPixels; ++i) {
-            pixel[i] = LoadPixel<L::kBytes>(rows[QuadPixelDy(i)] + QuadPixelDx(i) * L::kBytes);
+            pixel[i] = depth_stencil_pixel::Load<L::kBytes>(rows[QuadPixelDy(i)] + QuadPixelDx(i) * L::kBytes);
         }
     } else {
         for (unsigned i = 0; i < kQuadPixels; ++i) {
             // Only live pixels are read: a quad may hang over the surface edge.
-            pixel[i] = ((live >> i) & 1u) ? LoadPixel<L::kBytes>(rows[QuadPixelDy(i)] + QuadPixelDx(i) * L::kBytes) : 0u;
+            pixel[i] = ((live >> i) & 1u) ? depth_stencil_pixel::Load<L::kBytes>(rows[QuadPixelDy(i)] + QuadPixelDx(i) * L::kBytes) : 0u;
         }
     }
 
@@ -191,11 +165,11 @@ QuadMask RunDepthStencilQuad(const DepthStencilSetup& setup, unsigned x, unsigne
     }
     if (written == kFullQuad) {
         for (unsigned i = 0; i < kQuadPixels; ++i) {
-            StorePixel<L::kBytes>(rows[QuadPixelDy(i)] + QuadPixelDx(i) * L::kBytes, updated[i]);
+            depth_stencil_pixel::Store<L::kBytes>(rows[QuadPixelDy(i)] + QuadPixelDx(i) * L::kBytes, updated[i]);
         }
     } else {
         for (unsigned i = 0; i < kQuadPixels; ++i) {
-            if ((written >> i) & 1u) StorePixel<L::kBytes>(rows[QuadPixelDy(i)] + QuadPixelDx(i) * L::kBytes, updated[i]);
+            if ((written >> i) & 1u) depth_stencil_pixel::Store<L::kBytes>(rows[QuadPixelDy(i)] + QuadPixelDx(i) * L::kBytes, updated[i]);
         }
     }
     return bothPass;
