@@ -17,6 +17,8 @@
 #include "core/render/pixel_pipeline.h"
 #include "core/render/pixel_pipeline_diffuse_fill.h"
 
+#include "fill_path_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,26 +29,11 @@
 namespace soft9 {
 namespace {
 
+using namespace fill_path_test;
+
 constexpr unsigned kSize = 16;  // the target is kSize x kSize pixels
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-std::vector<DWORD> RenderStates(bool blend, bool depthTest) {
-    std::vector<DWORD> rs(256, 0);
-    rs[D3DRS_ZENABLE] = depthTest ? D3DZB_TRUE : D3DZB_FALSE;
-    rs[D3DRS_ZFUNC] = D3DCMP_LESS;
-    rs[D3DRS_ZWRITEENABLE] = TRUE;
-    rs[D3DRS_ALPHAFUNC] = D3DCMP_ALWAYS;
-    rs[D3DRS_ALPHABLENDENABLE] = blend ? TRUE : FALSE;
-    rs[D3DRS_SRCBLEND] = D3DBLEND_SRCALPHA;
-    rs[D3DRS_DESTBLEND] = D3DBLEND_INVSRCALPHA;
-    rs[D3DRS_BLENDOP] = D3DBLENDOP_ADD;
-    rs[D3DRS_BLENDFACTOR] = 0xFFFFFFFFu;
-    for (D3DRENDERSTATETYPE s : {D3DRS_STENCILFUNC, D3DRS_CCW_STENCILFUNC}) rs[s] = D3DCMP_ALWAYS;
-    rs[D3DRS_STENCILMASK] = rs[D3DRS_STENCILWRITEMASK] = 0xFFFFFFFFu;
-    rs[D3DRS_COLORWRITEENABLE] = 0xF;
-    return rs;
-}
 
 // A frame buffer and the pipeline setup that draws into it.
 struct Scene {
@@ -72,7 +59,7 @@ struct Scene {
         DepthStencilSurfaceView depthView{reinterpret_cast<uint8_t*>(depth.data()), kSize * 4, kSize, kSize,
                                           D3DFMT_D32F_LOCKABLE};
         if (depthTest) targets.depthStencil = &depthView;
-        EXPECT_TRUE(BuildOutputMergerSetup(RenderStates(blend, depthTest).data(), targets, OutputMergerDrawInputs{},
+        EXPECT_TRUE(BuildOutputMergerSetup(FillRenderStates(blend, depthTest).data(), targets, OutputMergerDrawInputs{},
                                            &setup.merger));
         setup.fill = ChooseFillPath(setup);
     }
@@ -290,29 +277,8 @@ TEST(DiffuseFillPath, CountsPassedPixels) {
 // EXP and EXP2 from z or w, LINEAR with FOGSTART == FOGEND, vertex fog with
 // and without an interpolated factor, each with the specular add on and
 // off, against InterpolateQuad + the general path bit for bit.
-struct FogCase {
-    const char* name;
-    PixelFogState state;
-    bool factorVarying;  // the draw interpolates the vertex fog factor
-};
-
-PixelFogState TableFog(DWORD mode, bool useW, float start, float end, float density) {
-    PixelFogState state;
-    state.fogEnable = true;
-    state.tableMode = mode;
-    state.useW = useW;
-    state.start = start;
-    state.end = end;
-    state.density = density;
-    state.color = 0x80FF8020u;
-    return state;
-}
-
 std::vector<FogCase> FogCases() {
-    PixelFogState vertex;
-    vertex.fogEnable = true;
-    vertex.vertexFog = true;
-    vertex.color = 0x00406080u;
+    const PixelFogState vertex = VertexFog();
     return {
         {"no fog", PixelFogState{}, false},
         {"linear z", TableFog(D3DFOG_LINEAR, false, 0.25f, 0.4f, 1.0f), false},

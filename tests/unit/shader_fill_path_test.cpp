@@ -28,6 +28,8 @@
 
 #include <d3dx9.h>
 
+#include "fill_path_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,6 +43,8 @@
 
 namespace soft9 {
 namespace {
+
+using namespace fill_path_test;
 
 constexpr unsigned kSize = 16;  // the target is kSize x kSize pixels
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
@@ -197,27 +201,6 @@ struct Texture {
     }
 };
 
-std::vector<DWORD> RenderStates(bool blend, bool depthTest, bool alphaOne) {
-    std::vector<DWORD> rs(256, 0);
-    rs[D3DRS_ZENABLE] = depthTest ? D3DZB_TRUE : D3DZB_FALSE;
-    rs[D3DRS_ZFUNC] = D3DCMP_LESS;
-    rs[D3DRS_ZWRITEENABLE] = TRUE;
-    rs[D3DRS_ALPHAFUNC] = D3DCMP_ALWAYS;
-    rs[D3DRS_ALPHABLENDENABLE] = blend ? TRUE : FALSE;
-    rs[D3DRS_SRCBLEND] = D3DBLEND_SRCALPHA;
-    rs[D3DRS_DESTBLEND] = D3DBLEND_INVSRCALPHA;
-    rs[D3DRS_BLENDOP] = D3DBLENDOP_ADD;
-    rs[D3DRS_BLENDFACTOR] = 0xFFFFFFFFu;
-    rs[D3DRS_SEPARATEALPHABLENDENABLE] = alphaOne ? TRUE : FALSE;
-    rs[D3DRS_SRCBLENDALPHA] = D3DBLEND_ONE;
-    rs[D3DRS_DESTBLENDALPHA] = D3DBLEND_INVSRCALPHA;
-    rs[D3DRS_BLENDOPALPHA] = D3DBLENDOP_ADD;
-    for (D3DRENDERSTATETYPE s : {D3DRS_STENCILFUNC, D3DRS_CCW_STENCILFUNC}) rs[s] = D3DCMP_ALWAYS;
-    rs[D3DRS_STENCILMASK] = rs[D3DRS_STENCILWRITEMASK] = 0xFFFFFFFFu;
-    rs[D3DRS_COLORWRITEENABLE] = 0xF;
-    return rs;
-}
-
 // A frame buffer, its depth buffer and the pipeline setup that draws into
 // it with the shader.
 struct Scene {
@@ -260,7 +243,7 @@ struct Scene {
         DepthStencilSurfaceView depthView{reinterpret_cast<uint8_t*>(depth.data()), kSize * 4, kSize, kSize,
                                           D3DFMT_D32F_LOCKABLE};
         if (depthTest) targets.depthStencil = &depthView;
-        EXPECT_TRUE(BuildOutputMergerSetup(RenderStates(blend, depthTest, alphaOne).data(), targets,
+        EXPECT_TRUE(BuildOutputMergerSetup(FillRenderStates(blend, depthTest, alphaOne).data(), targets,
                                            OutputMergerDrawInputs{}, &setup.merger));
         setup.fill = ChooseFillPath(setup);
     }
@@ -481,34 +464,14 @@ TEST(PixelShaderFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
 // The merger's fog on the shader's color (not saturated for ps_2_0 and
 // ps_3_0, saturated as it leaves a ps_1_1 shader), against InterpolateQuad
 // + the general path, bit for bit.
-struct FogCase {
-    const char* name;
-    PixelFogState state;
-    bool factorVarying;  // the draw interpolates the vertex fog factor
-};
-
 std::vector<FogCase> FogCases() {
-    const auto table = [](DWORD mode, bool useW, float start, float end, float density) {
-        PixelFogState state;
-        state.fogEnable = true;
-        state.tableMode = mode;
-        state.useW = useW;
-        state.start = start;
-        state.end = end;
-        state.density = density;
-        state.color = 0x80FF8020u;
-        return state;
-    };
-    PixelFogState vertex;
-    vertex.fogEnable = true;
-    vertex.vertexFog = true;
-    vertex.color = 0x00406080u;
+    const PixelFogState vertex = VertexFog();
     return {
-        {"linear from z", table(D3DFOG_LINEAR, false, 0.1f, 0.6f, 1.0f), false},
-        {"exp from z", table(D3DFOG_EXP, false, 0.0f, 1.0f, 2.5f), false},
-        {"exp2 from w", table(D3DFOG_EXP2, true, 0.0f, 1.0f, 0.7f), false},
-        {"linear from w", table(D3DFOG_LINEAR, true, 0.5f, 2.0f, 1.0f), false},
-        {"linear, start = end", table(D3DFOG_LINEAR, false, 0.35f, 0.35f, 1.0f), false},
+        {"linear from z", TableFog(D3DFOG_LINEAR, false, 0.1f, 0.6f, 1.0f), false},
+        {"exp from z", TableFog(D3DFOG_EXP, false, 0.0f, 1.0f, 2.5f), false},
+        {"exp2 from w", TableFog(D3DFOG_EXP2, true, 0.0f, 1.0f, 0.7f), false},
+        {"linear from w", TableFog(D3DFOG_LINEAR, true, 0.5f, 2.0f, 1.0f), false},
+        {"linear, start = end", TableFog(D3DFOG_LINEAR, false, 0.35f, 0.35f, 1.0f), false},
         {"vertex fog, factor interpolated", vertex, true},
         {"vertex fog, no factor", vertex, false},
     };

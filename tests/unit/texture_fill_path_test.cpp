@@ -18,6 +18,8 @@
 #include "core/render/pixel_pipeline_fill_merge.h"
 #include "core/render/pixel_pipeline_texture_fill.h"
 
+#include "fill_path_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,6 +30,8 @@
 
 namespace soft9 {
 namespace {
+
+using namespace fill_path_test;
 
 constexpr unsigned kSize = 16;  // the target is kSize x kSize pixels
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
@@ -71,27 +75,6 @@ struct Textures {
 
 // alphaOne: alpha blended ONE / INVSRCALPHA (SEPARATEALPHABLENDENABLE), as
 // Dear ImGui's dx9 backend draws.
-std::vector<DWORD> RenderStates(bool blend, bool depthTest, bool alphaOne) {
-    std::vector<DWORD> rs(256, 0);
-    rs[D3DRS_ZENABLE] = depthTest ? D3DZB_TRUE : D3DZB_FALSE;
-    rs[D3DRS_ZFUNC] = D3DCMP_LESS;
-    rs[D3DRS_ZWRITEENABLE] = TRUE;
-    rs[D3DRS_ALPHAFUNC] = D3DCMP_ALWAYS;
-    rs[D3DRS_ALPHABLENDENABLE] = blend ? TRUE : FALSE;
-    rs[D3DRS_SRCBLEND] = D3DBLEND_SRCALPHA;
-    rs[D3DRS_DESTBLEND] = D3DBLEND_INVSRCALPHA;
-    rs[D3DRS_BLENDOP] = D3DBLENDOP_ADD;
-    rs[D3DRS_BLENDFACTOR] = 0xFFFFFFFFu;
-    rs[D3DRS_SEPARATEALPHABLENDENABLE] = alphaOne ? TRUE : FALSE;
-    rs[D3DRS_SRCBLENDALPHA] = D3DBLEND_ONE;
-    rs[D3DRS_DESTBLENDALPHA] = D3DBLEND_INVSRCALPHA;
-    rs[D3DRS_BLENDOPALPHA] = D3DBLENDOP_ADD;
-    for (D3DRENDERSTATETYPE s : {D3DRS_STENCILFUNC, D3DRS_CCW_STENCILFUNC}) rs[s] = D3DCMP_ALWAYS;
-    rs[D3DRS_STENCILMASK] = rs[D3DRS_STENCILWRITEMASK] = 0xFFFFFFFFu;
-    rs[D3DRS_COLORWRITEENABLE] = 0xF;
-    return rs;
-}
-
 enum class Tex { Argb, Float, Volume };
 
 struct StageCase {
@@ -185,7 +168,7 @@ struct Scene {
         DepthStencilSurfaceView depthView{reinterpret_cast<uint8_t*>(depth.data()), kSize * 4, kSize, kSize,
                                           D3DFMT_D32F_LOCKABLE};
         if (depthTest) targets.depthStencil = &depthView;
-        EXPECT_TRUE(BuildOutputMergerSetup(RenderStates(blend, depthTest, alphaOne).data(), targets, OutputMergerDrawInputs{},
+        EXPECT_TRUE(BuildOutputMergerSetup(FillRenderStates(blend, depthTest, alphaOne).data(), targets, OutputMergerDrawInputs{},
                                            &setup.merger));
         setup.fill = ChooseFillPath(setup);
     }
@@ -375,36 +358,16 @@ TEST(TextureFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
 // constants) and table fog (LINEAR, EXP, EXP2, from z or w, LINEAR with
 // FOGSTART == FOGEND) or vertex fog (with and without an interpolated fog
 // factor), each against InterpolateQuad + the general path, bit for bit.
-struct FogCase {
-    const char* name;
-    PixelFogState state;
-    bool factorVarying;  // the draw interpolates the vertex fog factor
-};
-
 std::vector<FogCase> FogCases() {
-    const auto table = [](DWORD mode, bool useW, float start, float end, float density) {
-        PixelFogState state;
-        state.fogEnable = true;
-        state.tableMode = mode;
-        state.useW = useW;
-        state.start = start;
-        state.end = end;
-        state.density = density;
-        state.color = 0x80FF8020u;
-        return state;
-    };
-    PixelFogState vertex;
-    vertex.fogEnable = true;
-    vertex.vertexFog = true;
-    vertex.color = 0x00406080u;
+    const PixelFogState vertex = VertexFog();
     return {
         {"no fog", PixelFogState{}, false},
-        {"linear z", table(D3DFOG_LINEAR, false, 0.25f, 0.4f, 1.0f), false},
-        {"linear w", table(D3DFOG_LINEAR, true, 2.0f, 6.0f, 1.0f), false},
-        {"linear z, start == end", table(D3DFOG_LINEAR, false, 0.3f, 0.3f, 1.0f), false},
-        {"exp z", table(D3DFOG_EXP, false, 0.0f, 1.0f, 3.0f), false},
-        {"exp2 w", table(D3DFOG_EXP2, true, 0.0f, 1.0f, 0.3f), false},
-        {"exp w", table(D3DFOG_EXP, true, 0.0f, 1.0f, 0.2f), false},
+        {"linear z", TableFog(D3DFOG_LINEAR, false, 0.25f, 0.4f, 1.0f), false},
+        {"linear w", TableFog(D3DFOG_LINEAR, true, 2.0f, 6.0f, 1.0f), false},
+        {"linear z, start == end", TableFog(D3DFOG_LINEAR, false, 0.3f, 0.3f, 1.0f), false},
+        {"exp z", TableFog(D3DFOG_EXP, false, 0.0f, 1.0f, 3.0f), false},
+        {"exp2 w", TableFog(D3DFOG_EXP2, true, 0.0f, 1.0f, 0.3f), false},
+        {"exp w", TableFog(D3DFOG_EXP, true, 0.0f, 1.0f, 0.2f), false},
         {"vertex", vertex, true},
         {"vertex, no factor interpolated", vertex, false},
     };
