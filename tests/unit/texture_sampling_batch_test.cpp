@@ -169,24 +169,6 @@ void CheckBatches(const SamplerSetup& s, Random& random, float size, int batches
     }
 }
 
-void UnderEveryForm(void (*check)()) {
-    const bool avx2 = UseSampleQuadAvx2(true);
-    {
-        SCOPED_TRACE(avx2 ? "AVX2" : "SSE2 (no AVX2 on this CPU)");
-        check();
-    }
-    if (avx2) {
-        UseSampleQuadAvx2(false);
-        SCOPED_TRACE("SSE2");
-        check();
-        UseSampleQuadAvx2(true);
-    }
-}
-
-struct Size {
-    unsigned width, height, levels;
-};
-
 // alpha: 0 random, 1 every texel 0xff, 2 0xff but in about one texel in 40.
 void FillRandom(TestTexture& t, const Size& size, Random& random, int alpha) {
     for (unsigned level = 0, w = size.width, h = size.height; level < size.levels; ++level) {

@@ -189,26 +189,6 @@ void CheckQuad(const SamplerSetup& s, const Definition& def, const SamplerStates
     }
 }
 
-// Runs a check with the AVX2 form of the uniform pass (where the CPU has
-// it) and with the SSE2 form.
-void UnderEveryForm(void (*check)()) {
-    const bool avx2 = UseSampleQuadAvx2(true);
-    {
-        SCOPED_TRACE(avx2 ? "AVX2" : "SSE2 (no AVX2 on this CPU)");
-        check();
-    }
-    if (avx2) {
-        UseSampleQuadAvx2(false);
-        SCOPED_TRACE("SSE2");
-        check();
-        UseSampleQuadAvx2(true);
-    }
-}
-
-struct Size {
-    unsigned width, height, levels;
-};
-
 // Bilinear and trilinear quads of every mode pair, size, format and mip
 // filter through the quad's own LOD, with quads small and large (level 0
 // to the last), as texld and the fixed-function stages sample.

@@ -143,19 +143,8 @@ void CheckOneLevelBilinear(D3DFORMAT format, unsigned width, unsigned height, DW
     }
 }
 
-void EveryForm(void (*check)()) {
-    const bool avx2 = UseSampleQuadAvx2(true);
-    check();
-    if (avx2) {
-        UseSampleQuadAvx2(false);
-        SCOPED_TRACE("SSE2");
-        check();
-        UseSampleQuadAvx2(true);
-    }
-}
-
 TEST(TextureSamplingPair, OneLevelBilinearIsTheDefinitionsFilter) {
-    EveryForm([] {
+    UnderEveryForm([] {
         for (D3DFORMAT format : {D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8}) {
             for (DWORD mu : {D3DTADDRESS_WRAP, D3DTADDRESS_CLAMP}) {
                 for (DWORD mv : {D3DTADDRESS_WRAP, D3DTADDRESS_CLAMP}) {

@@ -135,5 +135,26 @@ struct Random {
     float Coordinate(float lo, float hi) { return lo + (hi - lo) * float(Next() >> 8) / float(1u << 24); }
 };
 
+// Runs a check with the AVX2 form of the uniform pass (where the CPU has
+// it) and with the SSE2 form.
+inline void UnderEveryForm(void (*check)()) {
+    const bool avx2 = UseSampleQuadAvx2(true);
+    {
+        SCOPED_TRACE(avx2 ? "AVX2" : "SSE2 (no AVX2 on this CPU)");
+        check();
+    }
+    if (avx2) {
+        UseSampleQuadAvx2(false);
+        SCOPED_TRACE("SSE2");
+        check();
+        UseSampleQuadAvx2(true);
+    }
+}
+
+// A texture's level 0 size and its level count.
+struct Size {
+    unsigned width, height, levels;
+};
+
 }  // namespace sampling_test
 }  // namespace soft9
