@@ -11,8 +11,6 @@
 
 #include "core/format/srgb_transfer.h"
 #include "core/texture/decoded_shadow.h"
-#include "core/texture/sample_avx2.h"
-#include "core/texture/sample_simd.h"
 #include "core/texture/srgb.h"
 
 #include <gtest/gtest.h>
@@ -35,36 +33,6 @@ TEST(TextureSamplingExact, UnormByteIsTheCorrectlyRoundedQuotient) {
         EXPECT_EQ(FloatBits(table[i]), FloatBits(float(double(i) / 255.0))) << i;
     }
 }
-
-#if SOFT9_SAMPLE_SIMD
-// The SIMD forms read a channel as b * 2^-8 + b * kUnormLow instead of
-// dividing (sample_simd.h): the same bits as the division for every byte.
-TEST(TextureSamplingExact, UnormFromBytesEqualsTheQuotientForEveryByte) {
-    const float* table = UnormByteTable();
-    for (int i = 0; i < 256; i += 4) {
-        alignas(16) float lanes[4];
-        _mm_store_ps(lanes, sample_simd::UnormFromBytes(_mm_setr_ps(float(i), float(i + 1), float(i + 2), float(i + 3))));
-        for (int k = 0; k < 4; ++k) EXPECT_EQ(FloatBits(lanes[k]), FloatBits(table[i + k])) << i + k;
-    }
-}
-#endif
-
-#if SOFT9_SAMPLE_AVX2
-__attribute__((target("avx2"))) void UnormFromBytesAvx2(int first, float out[8]) {
-    const __m256 bytes = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
-    _mm256_storeu_ps(out, sample_avx2::UnormFromBytes(bytes));
-}
-
-TEST(TextureSamplingExact, UnormFromBytesAvx2EqualsTheQuotientForEveryByte) {
-    if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this CPU";
-    const float* table = UnormByteTable();
-    for (int i = 0; i < 256; i += 8) {
-        float lanes[8];
-        UnormFromBytesAvx2(i, lanes);
-        for (int k = 0; k < 8; ++k) EXPECT_EQ(FloatBits(lanes[k]), FloatBits(table[i + k])) << i + k;
-    }
-}
-#endif
 
 struct Reference {
     const TestTexture* texture;

@@ -109,12 +109,6 @@ SOFT9_AVX2_FUNCTION Taps LinearTaps(const AxisPair& axes, __m256 reduced) {
 
 SOFT9_AVX2_FUNCTION __m256 Both(__m128 low, __m128 high) { return _mm256_set_m128(high, low); }
 
-// byte / 255.0f without a division: sample_simd::UnormFromBytes, eight lanes.
-SOFT9_AVX2_FUNCTION __m256 UnormFromBytes(__m256 bytes) {
-    return _mm256_add_ps(_mm256_mul_ps(bytes, _mm256_set1_ps(sample_simd::kUnormHigh)),
-                         _mm256_mul_ps(bytes, _mm256_set1_ps(sample_simd::kUnormLow)));
-}
-
 // One channel of eight A8R8G8B8 DWORDs as byte / 255: byte `shift / 8`.
 template <int kShift>
 SOFT9_AVX2_FUNCTION __m256 UnormChannel(__m256i texels) {
@@ -127,7 +121,7 @@ SOFT9_AVX2_FUNCTION __m256 UnormChannel(__m256i texels) {
                                                              z, b, z, z, z, b + 4, z, z, z, b + 8, z, z, z, b + 12, z,
                                                              z, z));
     }
-    return UnormFromBytes(_mm256_cvtepi32_ps(bytes));
+    return _mm256_div_ps(_mm256_cvtepi32_ps(bytes), _mm256_set1_ps(255.0f));
 }
 
 // (r, g, b, a) of eight DWORDs; kOpaque leaves alpha out.

@@ -7,11 +7,11 @@
 // kSampleSimd).
 //  - FloorFast, Reduce, Address of address_modes.h for WRAP and CLAMP, four
 //    lanes at once;
-//  - the A8R8G8B8 texel as floats: byte / 255.0f, the correctly rounded
-//    quotient, which equals UnormByteTable()[byte] = float(byte / 255.0)
-//    for every byte (i / 255 has the 8-bit period of i in binary, so the
-//    double's extra rounding never decides). UnormFromBytes gets it
-//    without DIVPS (see there); the unit tests check all 256 bytes;
+//  - the A8R8G8B8 texel as floats: byte / 255.0f by DIVPS, which is the
+//    correctly rounded quotient and so equals UnormByteTable()[byte] =
+//    float(byte / 255.0) for every byte (i / 255 has the 8-bit period of i
+//    in binary, so the double's extra rounding never decides; the unit
+//    tests check all 256 bytes);
 //  - Lerp x + f * (y - x) on the four channels of a texel.
 #pragma once
 
@@ -93,22 +93,6 @@ template <bool kWrap>
 // x + f * (y - x) per channel.
 inline __m128 Lerp(__m128 x, __m128 y, __m128 f) { return _mm_add_ps(x, _mm_mul_ps(f, _mm_sub_ps(y, x))); }
 
-// byte / 255.0f, bit for bit, for lanes holding the integers 0..255 as
-// floats, with two products and a sum instead of a division (DIVPS has a
-// fifth of MULPS' throughput, and the sampler divides every channel of
-// every tap): 1 / 255 = 2^-8 + kUnormLow with kUnormLow = float(1 / 255 -
-// 2^-8) = 0x1.010102p-16. b * 2^-8 is exact, b * kUnormLow is rounded once
-// and is below 2^-8 of the sum, and the sum's one rounding lands on the
-// correctly rounded b / 255 for each of the 256 bytes (checked
-// exhaustively by texture_sampling_exact_test; the split is exact only on
-// this domain). No FMA: the functions using it are compiled without it,
-// and a fused form would round differently.
-constexpr float kUnormHigh = 0x1p-8f, kUnormLow = 0x1.010102p-16f;
-
-inline __m128 UnormFromBytes(__m128 bytes) {
-    return _mm_add_ps(_mm_mul_ps(bytes, _mm_set1_ps(kUnormHigh)), _mm_mul_ps(bytes, _mm_set1_ps(kUnormLow)));
-}
-
 inline uint32_t Load32(const uint8_t* p) {
     uint32_t v;
     std::memcpy(&v, p, 4);
@@ -124,10 +108,11 @@ inline void UnormTexels(uint32_t p0, uint32_t p1, uint32_t p2, uint32_t p3, uint
     const __m128i v = _mm_or_si128(_mm_unpacklo_epi64(pair0, pair1), _mm_set1_epi32(int(orMask)));
     const __m128i zero = _mm_setzero_si128();
     const __m128i lo = _mm_unpacklo_epi8(v, zero), hi = _mm_unpackhi_epi8(v, zero);
-    out[0] = UnormFromBytes(_mm_cvtepi32_ps(_mm_unpacklo_epi16(lo, zero)));
-    out[1] = UnormFromBytes(_mm_cvtepi32_ps(_mm_unpackhi_epi16(lo, zero)));
-    out[2] = UnormFromBytes(_mm_cvtepi32_ps(_mm_unpacklo_epi16(hi, zero)));
-    out[3] = UnormFromBytes(_mm_cvtepi32_ps(_mm_unpackhi_epi16(hi, zero)));
+    const __m128 k = _mm_set1_ps(255.0f);
+    out[0] = _mm_div_ps(_mm_cvtepi32_ps(_mm_unpacklo_epi16(lo, zero)), k);
+    out[1] = _mm_div_ps(_mm_cvtepi32_ps(_mm_unpackhi_epi16(lo, zero)), k);
+    out[2] = _mm_div_ps(_mm_cvtepi32_ps(_mm_unpacklo_epi16(hi, zero)), k);
+    out[3] = _mm_div_ps(_mm_cvtepi32_ps(_mm_unpackhi_epi16(hi, zero)), k);
 }
 
 // (b, g, r, a) -> (r, g, b, a).

@@ -16,7 +16,7 @@
 //    CLAMP's clamp to [0, n - 1] is PMAXSW / PMINSW on the 32-bit lanes:
 //    for |i| < 2^15 the high halves are 0 or -1 and come out 0, the low
 //    halves are the signed 16-bit clamp.
-//  - byte / 255 by sample_simd::UnormFromBytes, channel by channel.
+//  - byte / 255 by DIVPS (sample_simd.h), channel by channel.
 //  - the lerps x + f * (y - x): rows along x, then the rows along y.
 #pragma once
 
@@ -157,7 +157,7 @@ inline __m128i Gather4(const uint8_t* base, const uint32_t* offset) {
     t[3] = Gather4(lv.data, offset + 12);
 }
 
-inline __m128 UnormChannel(__m128i bytes) { return sample_simd::UnormFromBytes(_mm_cvtepi32_ps(bytes)); }
+inline __m128 UnormChannel(__m128i bytes) { return _mm_div_ps(_mm_cvtepi32_ps(bytes), _mm_set1_ps(255.0f)); }
 
 // The channels (r, g, b, a) of four A8R8G8B8 DWORDs (0xAARRGGBB) as byte /
 // 255; kOpaque (X8R8G8B8) leaves alpha out (the caller's alpha is 1).
