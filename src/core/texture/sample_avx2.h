@@ -41,7 +41,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 
 namespace soft9 {
 namespace sample_avx2 {
@@ -133,32 +132,8 @@ SOFT9_AVX2_FUNCTION void UnormChannels(__m256i texels, __m256 c[4]) {
     if (!kOpaque) c[3] = UnormChannel<24>(texels);
 }
 
-// The taps are read by scalar loads from offsets stored to the stack, not
-// by VPGATHERDD / VPGATHERDQ: on AMD's Zen cores (the benchmark machines'
-// EPYC) a gather is microcoded and took 1.6-1.75x the time of the same
-// elements loaded one by one and put together by unpacks (a measurement of
-// both on 8-lane offsets within 256 KB: 4.8 vs 3.0 ns per 8 DWORDs, 6.4 vs
-// 3.7 ns per 8 QWORDs); on Intel's cores the two are about even. The same
-// bytes are read either way.
-SOFT9_AVX2_FUNCTION __m128i Load32At(const uint8_t* base, int32_t offset) {
-    int32_t v;
-    std::memcpy(&v, base + offset, 4);
-    return _mm_cvtsi32_si128(v);
-}
-
-SOFT9_AVX2_FUNCTION __m128i Load64At(const uint8_t* base, int32_t offset) {
-    return _mm_loadl_epi64(reinterpret_cast<const __m128i*>(base + offset));
-}
-
-// The DWORDs at base + offset of the eight lanes (offsets in bytes).
 SOFT9_AVX2_FUNCTION __m256i Gather(const uint8_t* base, __m256i offset) {
-    alignas(32) int32_t at[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(at), offset);
-    const __m128i low = _mm_unpacklo_epi64(_mm_unpacklo_epi32(Load32At(base, at[0]), Load32At(base, at[1])),
-                                           _mm_unpacklo_epi32(Load32At(base, at[2]), Load32At(base, at[3])));
-    const __m128i high = _mm_unpacklo_epi64(_mm_unpacklo_epi32(Load32At(base, at[4]), Load32At(base, at[5])),
-                                            _mm_unpacklo_epi32(Load32At(base, at[6]), Load32At(base, at[7])));
-    return _mm256_inserti128_si256(_mm256_castsi128_si256(low), high, 1);
+    return _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), offset, 1);
 }
 
 // One quad's work (UniformBytes, the per-quad entries; the batch entry
@@ -386,18 +361,13 @@ struct PairTexels {
 };
 
 // The DWORDs at offset and offset + 4 of the eight lanes: left and right.
-// The 8-byte reads are paired in lane order (0, 1 | 4, 5) and (2, 3 | 6,
-// 7), so that one SHUFPS per tap puts the lanes back in order (Gather says
-// why scalar loads).
+// The 8-byte reads go in lane order (0, 1, 4, 5) and (2, 3, 6, 7), so that
+// one SHUFPS per tap puts the lanes back in order.
 SOFT9_AVX2_FUNCTION void GatherAdjacent(const uint8_t* base, __m256i offset, __m256i* left, __m256i* right) {
-    alignas(32) int32_t at[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(at), offset);
-    const __m256 a = _mm256_castsi256_ps(_mm256_inserti128_si256(
-        _mm256_castsi128_si256(_mm_unpacklo_epi64(Load64At(base, at[0]), Load64At(base, at[1]))),
-        _mm_unpacklo_epi64(Load64At(base, at[4]), Load64At(base, at[5])), 1));
-    const __m256 b = _mm256_castsi256_ps(_mm256_inserti128_si256(
-        _mm256_castsi128_si256(_mm_unpacklo_epi64(Load64At(base, at[2]), Load64At(base, at[3]))),
-        _mm_unpacklo_epi64(Load64At(base, at[6]), Load64At(base, at[7])), 1));
+    const __m256i order = _mm256_permutevar8x32_epi32(offset, _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
+    const auto* pairs = reinterpret_cast<const long long*>(base);
+    const __m256 a = _mm256_castsi256_ps(_mm256_i32gather_epi64(pairs, _mm256_castsi256_si128(order), 1));
+    const __m256 b = _mm256_castsi256_ps(_mm256_i32gather_epi64(pairs, _mm256_extracti128_si256(order, 1), 1));
     *left = _mm256_castps_si256(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0)));
     *right = _mm256_castps_si256(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1)));
 }
