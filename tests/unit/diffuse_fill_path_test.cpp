@@ -16,6 +16,7 @@
 #include "core/pixel/texture_stage_setup.h"
 #include "core/render/pixel_pipeline.h"
 #include "core/render/pixel_pipeline_diffuse_fill.h"
+#include "core/render/pixel_pipeline_diffuse_fill_pairs.h"
 
 #include "fill_path_test_support.h"
 
@@ -252,6 +253,64 @@ TEST(DiffuseFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
             EXPECT_EQ(0, std::memcmp(fused.depth.data(), general.depth.data(), fused.depth.size() * 4));
         }
     }
+}
+
+// The AVX2 form (pixel_pipeline_diffuse_fill_pairs.h: two adjacent full
+// quads of a row per register, for batches without tests and extras)
+// against the SSE2 form and the general path, bit for bit: rows of full
+// quads with partial quads, gaps and row changes between them, colors far
+// outside 0..1, infinite slopes (inf and NaN values), q = 1 and a
+// perspective weight.
+TEST(DiffuseFillPath, QuadPairsMatchSingleQuadsAndGeneralPath) {
+    const bool pairsAvailable = UseDiffuseFillPairs(true);
+    for (bool unitWeight : {true, false}) {
+        TriangleInterpolants planes{};
+        planes.originX = 1;
+        planes.originY = 2;
+        planes.z = {0.3f, 0.0f, 0.0f};
+        planes.rhw = {1.0f, 0.0f, 0.0f};
+        planes.weight = unitWeight ? AttributePlane{1.0f, 0.0f, 0.0f} : AttributePlane{0.7f, 0.043f, -0.029f};
+        planes.minimumWeight = unitWeight ? 0.5f : 0.25f;
+        planes.unitWeight = unitWeight;
+        planes.readsRhw = false;
+        const AttributePlane diffuse[4] = {
+            {-0.4f, 0.19f, 0.02f}, {1.7f, -0.23f, 0.05f}, {0.5f, kInf, 0.0f}, {0.3f, 0.04f, 0.061f}};
+        planes.perspectiveCount = 4;
+        for (unsigned c = 0; c < 4; ++c) {
+            planes.perspective[c] = diffuse[c];
+            planes.perspectiveComponent[c] = uint8_t(kVaryingDiffuse * 4 + c);
+        }
+        std::vector<RasterQuad> raster;
+        for (int32_t qy = 0; qy < int32_t(kSize); qy += 2) {
+            for (int32_t qx = 0; qx < int32_t(kSize); qx += 2) {
+                const unsigned n = unsigned(qx + qy * 8);
+                if (n % 11 == 5) continue;  // a gap: the next quad is not adjacent
+                raster.push_back({qx, qy, n % 7 == 3 ? 0x6u : 0xFu});
+            }
+        }
+        for (const Variant& v : kVariants) {
+            if (v.depthTest) continue;  // (the tests keep the SSE2 form)
+            Scene pairs(v.format, v.blend, false), single(v.format, v.blend, false), general(v.format, v.blend, false);
+            UseDiffuseFillPairs(true);
+            ShadeTriangleQuads(pairs.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
+            UseDiffuseFillPairs(false);
+            ShadeTriangleQuads(single.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
+            Batch batch;
+            for (const RasterQuad& quad : raster) {
+                QuadInterpolants interpolated{};
+                InterpolateQuad(planes, quad.x, quad.y, &interpolated);
+                batch.quads.push_back(interpolated);
+                batch.x.push_back(quad.x);
+                batch.y.push_back(quad.y);
+                batch.coverage.push_back(quad.coverage);
+            }
+            ShadeQuadsGeneral(general.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
+                              batch.coverage.data(), unsigned(raster.size()));
+            EXPECT_EQ(pairs.color, single.color) << "unitWeight " << unitWeight << " AVX2 " << pairsAvailable;
+            EXPECT_EQ(single.color, general.color) << "unitWeight " << unitWeight;
+        }
+    }
+    UseDiffuseFillPairs(true);
 }
 
 // Occlusion queries count the same pixels on both paths.

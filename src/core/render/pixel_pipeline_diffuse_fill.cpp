@@ -1,6 +1,7 @@
 #include "core/render/pixel_pipeline_diffuse_fill.h"
 
 #include "core/raster/argb_quad_simd.h"
+#include "core/render/pixel_pipeline_diffuse_fill_pairs.h"
 
 #include <cstring>
 
@@ -161,6 +162,15 @@ uint64_t ShadeRasterQuadsTested(const PixelPipelineSetup& setup, const TriangleI
                                 const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                                 DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
     const bool tests = NeedsTests(setup);
+    if (!Extras && !tests && DiffuseFillPairsEnabled()) {
+        // Two quads per AVX2 register where they allow (same bits; nothing counted).
+        if (planes.unitWeight) {
+            ShadeDiffuseFillQuadPairs<HasAlpha, Blend, true>(setup, planes, diffuse, quads, count);
+        } else {
+            ShadeDiffuseFillQuadPairs<HasAlpha, Blend, false>(setup, planes, diffuse, quads, count);
+        }
+        return 0;
+    }
     if (planes.unitWeight) {
         return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, true, true, Extras>(setup, planes, primitive, diffuse,
                                                                                  extras, quads, count)
