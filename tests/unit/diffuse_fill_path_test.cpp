@@ -16,6 +16,7 @@
 #include "core/pixel/texture_stage_setup.h"
 #include "core/render/pixel_pipeline.h"
 #include "core/render/pixel_pipeline_diffuse_fill.h"
+#include "core/render/fill_quad_pairs.h"
 #include "core/render/pixel_pipeline_diffuse_fill_pairs.h"
 
 #include "fill_path_test_support.h"
@@ -255,14 +256,14 @@ TEST(DiffuseFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
     }
 }
 
-// The AVX2 form (pixel_pipeline_diffuse_fill_pairs.h: two adjacent full
+// The AVX2 form (fill_quad_pairs.h, pixel_pipeline_diffuse_fill_pairs.h: two adjacent full
 // quads of a row per register, for batches without tests and extras)
 // against the SSE2 form and the general path, bit for bit: rows of full
 // quads with partial quads, gaps and row changes between them, colors far
 // outside 0..1, infinite slopes (inf and NaN values), q = 1 and a
 // perspective weight.
 TEST(DiffuseFillPath, QuadPairsMatchSingleQuadsAndGeneralPath) {
-    const bool pairsAvailable = UseDiffuseFillPairs(true);
+    const bool pairsAvailable = UseFillQuadPairs(true);
     for (bool unitWeight : {true, false}) {
         TriangleInterpolants planes{};
         planes.originX = 1;
@@ -291,9 +292,9 @@ TEST(DiffuseFillPath, QuadPairsMatchSingleQuadsAndGeneralPath) {
         for (const Variant& v : kVariants) {
             if (v.depthTest) continue;  // (the tests keep the SSE2 form)
             Scene pairs(v.format, v.blend, false), single(v.format, v.blend, false), general(v.format, v.blend, false);
-            UseDiffuseFillPairs(true);
+            UseFillQuadPairs(true);
             ShadeTriangleQuads(pairs.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
-            UseDiffuseFillPairs(false);
+            UseFillQuadPairs(false);
             ShadeTriangleQuads(single.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
             Batch batch;
             for (const RasterQuad& quad : raster) {
@@ -310,7 +311,7 @@ TEST(DiffuseFillPath, QuadPairsMatchSingleQuadsAndGeneralPath) {
             EXPECT_EQ(single.color, general.color) << "unitWeight " << unitWeight;
         }
     }
-    UseDiffuseFillPairs(true);
+    UseFillQuadPairs(true);
 }
 
 // Occlusion queries count the same pixels on both paths.

@@ -14,6 +14,7 @@
 // flat diffuse colors, including NaN and out-of-range ones.
 #include "api/texture_stage_state.h"
 #include "core/pixel/texture_stage_setup.h"
+#include "core/render/fill_quad_pairs.h"
 #include "core/render/pixel_pipeline.h"
 #include "core/render/pixel_pipeline_fill_merge.h"
 #include "core/render/pixel_pipeline_texture_fill.h"
@@ -220,9 +221,11 @@ TriangleInterpolants Planes(unsigned stages, bool unitWeight, bool flat, unsigne
 
 std::vector<RasterQuad> RasterQuads() {
     std::vector<RasterQuad> raster;
+    // Rows 0, 6 and 12 fully covered (adjacent full quads: the pair
+    // merge), the others with every partial mask.
     for (int32_t qy = 0; qy < int32_t(kSize); qy += 2)
         for (int32_t qx = 0; qx < int32_t(kSize); qx += 2)
-            raster.push_back({qx, qy, uint32_t(1 + (qx * 3 + qy * 5) % 15)});
+            raster.push_back({qx, qy, qy % 6 == 0 ? 15u : uint32_t(1 + (qx * 3 + qy * 5) % 15)});
     raster.push_back({4, 4, 0});   // an uncovered quad draws nothing
     raster.push_back({2, 6, 15});  // a quad drawn twice (depth and blending see the first)
     return raster;
@@ -315,9 +318,12 @@ TEST(TextureFillPath, NotTakenForOtherStates) {
 
 // The fused path against InterpolateQuad + the general path, every
 // cascade, target, weight and diffuse form.
+// With the two-quad AVX2 form (fill_quad_pairs.h) on and off.
 TEST(TextureFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
     const std::vector<RasterQuad> raster = RasterQuads();
+    for (bool pairs : {true, false})
     for (const CascadeCase& cascade : Cascades()) {
+        UseFillQuadPairs(pairs);
         for (const Target& target : kTargets) {
             for (unsigned variant = 0; variant < 8; ++variant) {
                 const bool unitWeight = variant & 1, flat = (variant >> 1) & 1;
@@ -339,7 +345,8 @@ TEST(TextureFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
                 const std::string where = std::string(cascade.name) + ", variant " + std::to_string(variant) +
                                           ", format " + std::to_string(target.format) + ", blend " +
                                           std::to_string(target.blend) + ", depth " + std::to_string(target.depthTest) +
-                                          ", alpha one " + std::to_string(target.alphaOne);
+                                          ", alpha one " + std::to_string(target.alphaOne) + ", pairs " +
+                                          std::to_string(pairs);
                 EXPECT_EQ(fused->color, general->color) << where;
                 EXPECT_NE(fused->color, before) << where;  // something was drawn
                 EXPECT_EQ(0, std::memcmp(fused->depth.data(), general->depth.data(), fused->depth.size() * 4))
@@ -351,6 +358,7 @@ TEST(TextureFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
             }
         }
     }
+    UseFillQuadPairs(true);
 }
 
 // D3DRS_SPECULARENABLE and the merger's fog on the fused path: the

@@ -1,6 +1,7 @@
 #include "core/render/pixel_pipeline_diffuse_fill.h"
 
 #include "core/raster/argb_quad_simd.h"
+#include "core/render/fill_quad_pairs.h"
 #include "core/render/pixel_pipeline_diffuse_fill_pairs.h"
 
 #include <cstring>
@@ -162,7 +163,7 @@ uint64_t ShadeRasterQuadsTested(const PixelPipelineSetup& setup, const TriangleI
                                 const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                                 DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
     const bool tests = NeedsTests(setup);
-    if (!Extras && !tests && DiffuseFillPairsEnabled()) {
+    if (!Extras && !tests && FillQuadPairsEnabled()) {
         // Two quads per AVX2 register where they allow (same bits; nothing counted).
         if (planes.unitWeight) {
             ShadeDiffuseFillQuadPairs<HasAlpha, Blend, true>(setup, planes, diffuse, quads, count);

@@ -1,6 +1,7 @@
 #include "core/render/pixel_pipeline_texture_fill.h"
 
 #include "core/raster/quad_simd.h"
+#include "core/render/fill_quad_pairs.h"
 #include "core/render/pixel_pipeline_fill_merge.h"
 
 #include <cstddef>
@@ -188,6 +189,138 @@ struct FillPlanes {
     FillFogPlanes fog;
 };
 
+// A quad of the batch being gathered: its pixels' x (FillPixelX) and 1 / q.
+struct PendingQuad {
+    const RasterQuad* quad;
+    QuadMask live;
+    __m128 x, inverseQ;
+};
+
+#if SOFT9_FILL_PAIRS
+// The cascade two quads at a time (fill_quad_pairs.h), for batches without
+// tests and extras: FillRegisters with eight lanes per channel (channel c
+// at [c][0..7]), and each operation's sources resolved against them.
+struct FillRegisterPairs {
+    alignas(32) float diffuse[4][8];
+    alignas(32) float current[4][8];
+    alignas(32) float texel[4][8];
+};
+
+// A source of a fill operation: a register of FillRegisterPairs (pair) or
+// a constant's StageColors (constant: its four equal lanes read into both
+// halves).
+struct PairSource {
+    const float* pair = nullptr;
+    const float* constant = nullptr;
+};
+
+struct PairOperation {
+    bool modulate = false;
+    PairSource x1, x2;
+};
+
+struct PairCascade {
+    PairOperation color[kTextureStageCount], alpha[kTextureStageCount];
+};
+
+PairSource ResolvePairSource(const float* source, const FillRegisters& registers, const FillRegisterPairs& pairs) {
+    if (source == registers.diffuse.r) return {&pairs.diffuse[0][0], nullptr};
+    if (source == registers.current.r) return {&pairs.current[0][0], nullptr};
+    if (source == registers.texel.r) return {&pairs.texel[0][0], nullptr};
+    return {nullptr, source};
+}
+
+PairCascade ResolvePairCascade(const FillCascade& cascade, const FillRegisters& registers,
+                               const FillRegisterPairs& pairs) {
+    PairCascade out;
+    for (unsigned i = 0; i < cascade.count(); ++i) {
+        const FillStage& stage = cascade.stage(i);
+        const FillOperation* operations[2] = {&stage.color, &stage.alpha};
+        PairOperation* resolved[2] = {&out.color[i], &out.alpha[i]};
+        for (unsigned k = 0; k < 2; ++k) {
+            resolved[k]->modulate = operations[k]->modulate;
+            resolved[k]->x1 = ResolvePairSource(operations[k]->x1, registers, pairs);
+            if (operations[k]->modulate) resolved[k]->x2 = ResolvePairSource(operations[k]->x2, registers, pairs);
+        }
+    }
+    return out;
+}
+
+// Channel c of a source over the pair's eight lanes.
+SOFT9_FILL_PAIRS_INLINE __m256 PairChannel(const PairSource& source, unsigned c) {
+    if (source.pair) return _mm256_load_ps(source.pair + 8 * c);
+    return _mm256_broadcast_ps(reinterpret_cast<const __m128*>(source.constant + 4 * c));
+}
+
+// RunFillChannel on the pair.
+SOFT9_FILL_PAIRS_INLINE void RunPairChannel(const PairOperation& operation, unsigned c, float* current) {
+    const __m256 x1 = PairChannel(operation.x1, c);
+    _mm256_store_ps(current + 8 * c,
+                    fill_pairs::ClampUnit(operation.modulate ? _mm256_mul_ps(x1, PairChannel(operation.x2, c)) : x1));
+}
+
+// The per-quad part of a batch (ShadeTextureQuadsWith's, without tests and
+// extras) two quads at a time: quads k and k + 1 in the lanes 0-3 and 4-7
+// (an odd last quad in both halves), the same steps per lane as one quad;
+// the merge a pair's where both quads are full and adjacent, else per quad.
+template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight>
+__attribute__((target("avx2"))) void ShadePendingPairs(const ColorTargetView& target, const FillCascade& cascade,
+                                                       const PairCascade& operations, const FillPlanes& fill,
+                                                       const PendingQuad* pending, unsigned pendingCount,
+                                                       const StageColors (*texels)[kSampleBatchQuads],
+                                                       FillRegisterPairs& registers) {
+    using namespace fill_pairs;
+    PlanePair diffuse[4];
+    if (fill.diffuse) {
+        for (unsigned c = 0; c < 4; ++c) diffuse[c] = MakePlanePair(fill.lanes[c]);
+    }
+    const unsigned stageCount = cascade.count();
+    float* const current = &registers.current[0][0];
+    for (unsigned k = 0; k < pendingCount; k += 2) {
+        const PendingQuad& p = pending[k];
+        const PendingQuad& q = pending[k + 1 < pendingCount ? k + 1 : k];
+        const __m256 x = Both(p.x, q.x), inverseQ = Both(p.inverseQ, q.inverseQ);
+        if (fill.diffuse) {
+            for (unsigned c = 0; c < 4; ++c) {
+                __m256 value = At(diffuse[c], x);
+                if constexpr (!UnitWeight) value = _mm256_mul_ps(value, inverseQ);
+                _mm256_store_ps(registers.diffuse[c], Saturate(value));
+            }
+        }
+        const unsigned second = k + 1 < pendingCount ? k + 1 : k;
+        for (unsigned i = 0; i < stageCount; ++i) {
+            if (cascade.stage(i).sampler) {
+                for (unsigned c = 0; c < 4; ++c) {
+                    _mm256_store_ps(registers.texel[c], Both(_mm_load_ps(texels[i][k].Channel(c)),
+                                                             _mm_load_ps(texels[i][second].Channel(c))));
+                }
+            }
+            RunPairChannel(operations.color[i], 0, current);
+            RunPairChannel(operations.color[i], 1, current);
+            RunPairChannel(operations.color[i], 2, current);
+            RunPairChannel(operations.alpha[i], 3, current);
+        }
+        // The merger's saturation of the color.
+        const __m256 r = Saturate(_mm256_load_ps(registers.current[0])), g = Saturate(_mm256_load_ps(registers.current[1]));
+        const __m256 b = Saturate(_mm256_load_ps(registers.current[2])), a = Saturate(_mm256_load_ps(registers.current[3]));
+        uint8_t* const row0 = target.data + size_t(p.quad->y) * target.pitch + size_t(p.quad->x) * 4;
+        if (second != k && p.live == kFullQuad && q.live == kFullQuad && q.quad->x == p.quad->x + 2) {
+            MergePair<HasAlpha, Blend, AlphaOne>(row0, target.pitch, r, g, b, a);
+            continue;
+        }
+        MergeOne<HasAlpha, Blend, AlphaOne>(row0, target.pitch, p.live, _mm256_castps256_ps128(r),
+                                            _mm256_castps256_ps128(g), _mm256_castps256_ps128(b),
+                                            _mm256_castps256_ps128(a));
+        if (second != k) {
+            uint8_t* const row1 = target.data + size_t(q.quad->y) * target.pitch + size_t(q.quad->x) * 4;
+            MergeOne<HasAlpha, Blend, AlphaOne>(row1, target.pitch, q.live, _mm256_extractf128_ps(r, 1),
+                                                _mm256_extractf128_ps(g, 1), _mm256_extractf128_ps(b, 1),
+                                                _mm256_extractf128_ps(a, 1));
+        }
+    }
+}
+#endif  // SOFT9_FILL_PAIRS
+
 // Extras: the specular add or fog runs (false: neither, and the loop has
 // no branch for them).
 // Out of line: each form is its own routine (inlined together into one
@@ -211,11 +344,6 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
     // gathers), then per quad the cascade and the merge, in quad order.
     // A batch stays within a row, so the row state of the planes is the
     // batch's. Each quad gets the bits of the one-quad sampling.
-    struct PendingQuad {
-        const RasterQuad* quad;
-        QuadMask live;
-        __m128 x, inverseQ;
-    };
     PendingQuad pending[kSampleBatchQuads];
     // u, v, w (w only for cube and volume textures) of quad k's lanes at
     // [4 * k], per stage; the texels per stage and quad.
@@ -223,6 +351,23 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
     alignas(16) StageColors texels[kTextureStageCount][kSampleBatchQuads];
     unsigned pendingCount = 0;
     uint64_t passed = 0;
+#if SOFT9_FILL_PAIRS
+    // Without tests and extras, two quads per AVX2 register (the same bits).
+    const bool pairs = !Tests && !Extras && FillQuadPairsEnabled();
+    FillRegisterPairs pairRegisters;
+    PairCascade pairOperations;
+    if (pairs) {
+        pairOperations = ResolvePairCascade(cascade, registers, pairRegisters);
+        if (!fill.diffuse) {
+            // Flat diffuse: the batch-wide constant in both halves.
+            for (unsigned c = 0; c < 4; ++c) {
+                const __m128 constant = _mm_load_ps(registers.diffuse.Channel(c));
+                _mm_store_ps(pairRegisters.diffuse[c], constant);
+                _mm_store_ps(pairRegisters.diffuse[c] + 4, constant);
+            }
+        }
+    }
+#endif
     const auto shadePending = [&]() {
         for (unsigned i = 0; i < stageCount; ++i) {
             const FillStage& stage = cascade.stage(i);
@@ -236,6 +381,17 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
             lanes.quadStride = sizeof(StageColors) / sizeof(float);
             SampleQuadsChannels(*stage.sampler, pendingCount, (1u << pendingCount) - 1, LodInput::Implicit, lanes);
         }
+#if SOFT9_FILL_PAIRS
+        if constexpr (!Tests && !Extras) {
+            if (pairs) {
+                ShadePendingPairs<HasAlpha, Blend, AlphaOne, UnitWeight>(setup.merger.targets[0].view, cascade,
+                                                                         pairOperations, fill, pending, pendingCount,
+                                                                         texels, pairRegisters);
+                pendingCount = 0;
+                return;
+            }
+        }
+#endif
         for (unsigned k = 0; k < pendingCount; ++k) {
             const PendingQuad& p = pending[k];
             const __m128 x = p.x, inverseQ = p.inverseQ;
