@@ -82,6 +82,7 @@ struct StageCase {
     DWORD colorOp, colorArg1, colorArg2, alphaOp, alphaArg1, alphaArg2;
     Tex texture;
     bool trilinear;
+    float lodBias = 0.0f;  // D3DSAMP_MIPMAPLODBIAS (trilinear stages)
 };
 
 struct CascadeCase {
@@ -97,6 +98,19 @@ const std::vector<CascadeCase>& Cascades() {
            true},
           {D3DTOP_MODULATE, D3DTA_TEXTURE, D3DTA_CURRENT, D3DTOP_SELECTARG1, D3DTA_CURRENT, D3DTA_CURRENT, Tex::Float,
            false}}},
+        // Two stages on the same texture and sampler state: with shared
+        // coordinates (Planes' sharedCoordinates) their level plans are shared.
+        {"modulate two stages, one texture",
+         {{D3DTOP_MODULATE, D3DTA_TEXTURE, D3DTA_DIFFUSE, D3DTOP_SELECTARG1, D3DTA_DIFFUSE, D3DTA_CURRENT, Tex::Argb,
+           true},
+          {D3DTOP_MODULATE, D3DTA_TEXTURE, D3DTA_CURRENT, D3DTOP_MODULATE, D3DTA_TEXTURE, D3DTA_CURRENT, Tex::Argb,
+           true}}},
+        // The same, the second stage's LOD biased: its plans are its own.
+        {"modulate two stages, one texture, biased",
+         {{D3DTOP_MODULATE, D3DTA_TEXTURE, D3DTA_DIFFUSE, D3DTOP_SELECTARG1, D3DTA_DIFFUSE, D3DTA_CURRENT, Tex::Argb,
+           true},
+          {D3DTOP_MODULATE, D3DTA_TEXTURE, D3DTA_CURRENT, D3DTOP_MODULATE, D3DTA_TEXTURE, D3DTA_CURRENT, Tex::Argb,
+           true, 0.75f}}},
         {"select texture",
          {{D3DTOP_SELECTARG1, D3DTA_TEXTURE, D3DTA_DIFFUSE, D3DTOP_SELECTARG1, D3DTA_TEXTURE, D3DTA_DIFFUSE, Tex::Float,
            false}}},
@@ -151,6 +165,7 @@ struct Scene {
             SamplerStates sampler;
             if (stage.trilinear) {
                 sampler.magFilter = sampler.minFilter = sampler.mipFilter = D3DTEXF_LINEAR;
+                std::memcpy(&sampler.mipMapLodBias, &stage.lodBias, sizeof(float));
             } else {
                 sampler.addressU = sampler.addressV = D3DTADDRESS_CLAMP;
             }
@@ -176,9 +191,11 @@ struct Scene {
 };
 
 // A triangle's planes: diffuse as planes (Gouraud) or constants (flat),
-// four texture coordinate components per stage, q = 1 or a perspective
-// weight.
-TriangleInterpolants Planes(unsigned stages, bool unitWeight, bool flat, unsigned variant) {
+// four texture coordinate components per stage (with sharedCoordinates
+// every stage's the same, as TEXCOORDINDEX 0 on every stage gives), q = 1
+// or a perspective weight.
+TriangleInterpolants Planes(unsigned stages, bool unitWeight, bool flat, unsigned variant,
+                            bool sharedCoordinates = false) {
     TriangleInterpolants planes{};
     planes.originX = 3;
     planes.originY = 5;
@@ -207,7 +224,8 @@ TriangleInterpolants Planes(unsigned stages, bool unitWeight, bool flat, unsigne
         // Gradients from magnification to a few texels per pixel, so the
         // LOD varies over the quads; one coordinate far outside 0..1.
         const float scale = variant % 2 ? 0.7f : 0.09f;
-        const AttributePlane coordinate[4] = {{-0.3f + 0.2f * float(s), scale * (1.0f + float(s)), 0.011f},
+        const float k = sharedCoordinates ? 0.0f : float(s);
+        const AttributePlane coordinate[4] = {{-0.3f + 0.2f * k, scale * (1.0f + k), 0.011f},
                                               {5.1f, -0.013f, scale * 0.8f},
                                               {0.4f, 0.02f, -0.03f},
                                               {1.0f, 0.0f, 0.0f}};
@@ -325,10 +343,10 @@ TEST(TextureFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
     for (const CascadeCase& cascade : Cascades()) {
         UseFillQuadPairs(pairs);
         for (const Target& target : kTargets) {
-            for (unsigned variant = 0; variant < 8; ++variant) {
-                const bool unitWeight = variant & 1, flat = (variant >> 1) & 1;
+            for (unsigned variant = 0; variant < 16; ++variant) {
+                const bool unitWeight = variant & 1, flat = (variant >> 1) & 1, shared = (variant >> 3) & 1;
                 const TriangleInterpolants planes =
-                    Planes(unsigned(cascade.stages.size()), unitWeight, flat, variant >> 2);
+                    Planes(unsigned(cascade.stages.size()), unitWeight, flat, (variant >> 2) & 1, shared);
                 auto fused = std::make_unique<Scene>(cascade, target.format, target.blend, target.depthTest,
                                                      target.alphaOne);
                 auto general = std::make_unique<Scene>(cascade, target.format, target.blend, target.depthTest,

@@ -42,6 +42,11 @@ struct FillStage {
     const SamplerSetup* sampler = nullptr;
     unsigned coordinateCount = 0;  // u, v (2) or u, v, w (3)
     FillPlaneLanes coordinate[3];
+    // An earlier stage whose coordinate planes have the same bits (one set
+    // of texture coordinates for several stages): this stage reads that
+    // one's evaluated coordinates and, where their LOD state matches, its
+    // level plans (SampleBatchPlans); -1: its own.
+    int coordinatesOf = -1;
     FillOperation color, alpha;
 };
 
@@ -351,6 +356,7 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
     alignas(16) StageColors texels[kTextureStageCount][kSampleBatchQuads];
     unsigned pendingCount = 0;
     uint64_t passed = 0;
+    SampleBatchPlans plans[kTextureStageCount];  // the batch's level plans per coordinate source
 #if SOFT9_FILL_PAIRS
     // Without tests and extras, two quads per AVX2 register (the same bits).
     const bool pairs = !Tests && !Extras && FillQuadPairsEnabled();
@@ -369,13 +375,16 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
     }
 #endif
     const auto shadePending = [&]() {
+        for (unsigned i = 0; i < stageCount; ++i) plans[i].valid = false;  // a new batch of lanes
         for (unsigned i = 0; i < stageCount; ++i) {
             const FillStage& stage = cascade.stage(i);
             if (!stage.sampler) continue;
+            const unsigned source = stage.coordinatesOf >= 0 ? unsigned(stage.coordinatesOf) : i;
             SampleBatchLanes lanes;
-            lanes.u = coordinates[i][0];
-            lanes.v = coordinates[i][1];
-            lanes.w = stage.coordinateCount == 3 ? coordinates[i][2] : nullptr;
+            lanes.u = coordinates[source][0];
+            lanes.v = coordinates[source][1];
+            lanes.w = stage.coordinateCount == 3 ? coordinates[source][2] : nullptr;
+            lanes.plans = &plans[source];
             lanes.out = texels[i][0].r;
             lanes.channelStride = kTextureStageLanes;
             lanes.quadStride = sizeof(StageColors) / sizeof(float);
@@ -480,7 +489,7 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
         if constexpr (!UnitWeight) p.inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(p.x), minimumWeight));
         for (unsigned i = 0; i < stageCount; ++i) {
             const FillStage& stage = cascade.stage(i);
-            if (!stage.sampler) continue;
+            if (!stage.sampler || stage.coordinatesOf >= 0) continue;
             for (unsigned c = 0; c < stage.coordinateCount; ++c) {
                 __m128 value = stage.coordinate[c].At(p.x);
                 if constexpr (!UnitWeight) value = _mm_mul_ps(value, p.inverseQ);
@@ -605,6 +614,7 @@ bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& s
         return false;
     // The coordinates each sampled stage reads: u, v, and w for cube and
     // volume textures (SampleQuad does not read w of a 2-D texture).
+    const AttributePlane* coordinatePlanes[kTextureStageCount][3] = {};
     for (unsigned i = 0; i < cascade.count(); ++i) {
         FillStage& stage = cascade.stage(i);
         if (stage.sampledStage < 0) continue;
@@ -616,6 +626,16 @@ bool ShadeTextureFillRasterQuads(FillMergePath path, const PixelPipelineSetup& s
             const AttributePlane* plane = perspective.Find(slot * 4 + c);
             if (!plane) return false;
             stage.coordinate[c] = FillPlaneLanes(*plane);
+            coordinatePlanes[i][c] = plane;
+        }
+        for (unsigned j = 0; j < i && stage.coordinatesOf < 0; ++j) {
+            const FillStage& earlier = cascade.stage(j);
+            if (!earlier.sampler || earlier.coordinatesOf >= 0 || earlier.coordinateCount != stage.coordinateCount)
+                continue;
+            bool same = true;
+            for (unsigned c = 0; c < stage.coordinateCount; ++c)
+                same = same && std::memcmp(coordinatePlanes[i][c], coordinatePlanes[j][c], sizeof(AttributePlane)) == 0;
+            if (same) stage.coordinatesOf = int(j);
         }
     }
 

@@ -470,13 +470,10 @@ void UniformTrilinear2D(const SamplerSetup& s, unsigned level0, unsigned level1,
 // The common case of 2-D textures: LINEAR MIN and MAG filters, no BORDER
 // and no anisotropy, and one lambda for the whole quad (always for the
 // quad's own LOD, texld and the fixed function; for texldb / texldl when
-// the four lanes' bias / LOD have the same bits). The level plan is then
-// one lane's (PlanLevels' arithmetic, once) and each level pass reads one
-// level. The same operations as the general path, so the same bits.
-struct UniformPlan {
-    unsigned level0, level1;
-    float frac;  // weight of level1
-};
+// the four lanes' bias / LOD have the same bits). The level plan
+// (UniformPlan, sample_quad.h) is then one lane's (PlanLevels' arithmetic,
+// once) and each level pass reads one level. The same operations as the
+// general path, so the same bits.
 
 inline bool SameFourBits(const float* x) {
     uint32_t b[4];
@@ -620,6 +617,30 @@ template <class Fetcher>
     }
 #endif
     SampleUniform2DSse2<Fetcher>(s, plan, u, v, out, channels, stride);
+}
+
+// Whether `kept` holds plans made under s's LOD state for this call
+// (PlanUniformQuads reads nothing else of s), and keeping that state.
+bool SameBatchPlanState(const SampleBatchPlans& kept, const SamplerSetup& s, unsigned quadCount, uint32_t quadMask,
+                        LodInput lodInput) {
+    return kept.valid && kept.quadCount == quadCount && kept.quadMask == quadMask && kept.lodInput == lodInput &&
+           kept.needsLod == s.needsLod && kept.mip == s.mip && kept.firstLevel == s.firstLevel &&
+           kept.lastLevel == s.lastLevel && std::memcmp(kept.baseSize, s.baseSize, sizeof kept.baseSize) == 0 &&
+           std::memcmp(&kept.lodBias, &s.lodBias, sizeof kept.lodBias) == 0;
+}
+
+void KeepBatchPlanState(const SamplerSetup& s, unsigned quadCount, uint32_t quadMask, LodInput lodInput,
+                        SampleBatchPlans* kept) {
+    kept->valid = true;
+    kept->quadCount = quadCount;
+    kept->quadMask = quadMask;
+    kept->lodInput = lodInput;
+    kept->needsLod = s.needsLod;
+    kept->mip = s.mip;
+    kept->firstLevel = s.firstLevel;
+    kept->lastLevel = s.lastLevel;
+    std::memcpy(kept->baseSize, s.baseSize, sizeof kept->baseSize);
+    kept->lodBias = s.lodBias;
 }
 
 // PlanUniform2D over a batch (UniformSetup2D holds): the quads' LOD four
@@ -995,10 +1016,14 @@ void SampleQuadsChannelsImpl(const SamplerSetup& s, unsigned quadCount, uint32_t
 #if SOFT9_SAMPLE_SIMD
     if constexpr (Type == TextureType::Texture2D) {
         if (UniformSetup2D<Fetcher>(s)) {
-            UniformPlan plans[kSampleBatchQuads];
-            const uint32_t uniform = PlanUniformQuads(s, quadCount, quadMask, lodInput, lanes, plans);
-            SampleUniformBatch2D<Fetcher>(s, quadCount, uniform, plans, lanes);
-            rest &= ~uniform;
+            SampleBatchPlans own;
+            SampleBatchPlans& kept = lanes.plans ? *lanes.plans : own;
+            if (!SameBatchPlanState(kept, s, quadCount, quadMask, lodInput)) {
+                KeepBatchPlanState(s, quadCount, quadMask, lodInput, &kept);
+                kept.uniform = PlanUniformQuads(s, quadCount, quadMask, lodInput, lanes, kept.plans);
+            }
+            SampleUniformBatch2D<Fetcher>(s, quadCount, kept.uniform, kept.plans, lanes);
+            rest &= ~kept.uniform;
         }
     }
 #endif

@@ -104,10 +104,38 @@ inline void SampleQuadLodChannels(const SamplerSetup& s, const float u[4], const
 // around the filter done once per batch or pair).
 constexpr unsigned kSampleBatchQuads = 4;
 
+// The level plan of a quad-uniform 2-D quad (sample_quad.cpp's common
+// case): the levels it reads and the weight of level1 (0: level0 alone).
+struct UniformPlan {
+    unsigned level0, level1;
+    float frac;
+};
+
+// The plans SampleQuadsChannels works out for a batch's quad-uniform 2-D
+// quads (from u, v and the sampler's LOD state, before it samples), kept
+// for a second call on the same lanes: another texture stage reading the
+// same coordinates (the common multi-texture case of one set of texture
+// coordinates) with the same LOD state skips the LOD arithmetic and its
+// log2. A call whose state differs works its own plans out (and keeps them).
+struct SampleBatchPlans {
+    bool valid = false;  // the caller clears it for each new batch of lanes
+    // The state they were made under: the sampler's LOD inputs and the call's.
+    float baseSize[2] = {0, 0}, lodBias = 0;
+    unsigned firstLevel = 0, lastLevel = 0, quadCount = 0;
+    uint32_t quadMask = 0;
+    MipMode mip = MipMode::None;
+    LodInput lodInput = LodInput::Implicit;
+    bool needsLod = false;
+    uint32_t uniform = 0;  // the quads the plans are for
+    UniformPlan plans[kSampleBatchQuads];
+};
+
 // The lanes of a batch: quad q's lane l (the lanes of SampleQuad) at [4 * q
 // + l] of u, v, w (w may be null for 2-D textures) and lod (LodInput Bias /
 // Explicit; else unread); channel c of quad q's lane l written at out[q *
-// quadStride + c * channelStride + l].
+// quadStride + c * channelStride + l]. plans (optional): the batch's kept
+// plans, which the caller may pass only with the same u, v and lod lanes
+// (values) as the call that kept them.
 struct SampleBatchLanes {
     const float* u = nullptr;
     const float* v = nullptr;
@@ -116,6 +144,7 @@ struct SampleBatchLanes {
     float* out = nullptr;
     unsigned channelStride = 4;
     unsigned quadStride = 16;
+    SampleBatchPlans* plans = nullptr;
 };
 
 inline void FillBatchNoTexture(unsigned quadCount, const SampleBatchLanes& lanes) {
