@@ -621,7 +621,7 @@ template <class Fetcher>
 
 // Whether `kept` holds plans made under s's LOD state for this call
 // (PlanUniformQuads reads nothing else of s), and keeping that state.
-bool SameBatchPlanState(const SampleBatchPlans& kept, const SamplerSetup& s, unsigned quadCount, uint32_t quadMask,
+inline bool SameBatchPlanState(const SampleBatchPlans& kept, const SamplerSetup& s, unsigned quadCount, uint32_t quadMask,
                         LodInput lodInput) {
     return kept.valid && kept.quadCount == quadCount && kept.quadMask == quadMask && kept.lodInput == lodInput &&
            kept.needsLod == s.needsLod && kept.mip == s.mip && kept.firstLevel == s.firstLevel &&

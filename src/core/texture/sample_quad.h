@@ -118,15 +118,17 @@ struct UniformPlan {
 // coordinates) with the same LOD state skips the LOD arithmetic and its
 // log2. A call whose state differs works its own plans out (and keeps them).
 struct SampleBatchPlans {
-    bool valid = false;  // the caller clears it for each new batch of lanes
+    // The caller clears it for each new batch of lanes; the rest is read
+    // only while it is set (and left uninitialized: one is made per call).
+    bool valid = false;
     // The state they were made under: the sampler's LOD inputs and the call's.
-    float baseSize[2] = {0, 0}, lodBias = 0;
-    unsigned firstLevel = 0, lastLevel = 0, quadCount = 0;
-    uint32_t quadMask = 0;
-    MipMode mip = MipMode::None;
-    LodInput lodInput = LodInput::Implicit;
-    bool needsLod = false;
-    uint32_t uniform = 0;  // the quads the plans are for
+    float baseSize[2], lodBias;
+    unsigned firstLevel, lastLevel, quadCount;
+    uint32_t quadMask;
+    MipMode mip;
+    LodInput lodInput;
+    bool needsLod;
+    uint32_t uniform;  // the quads the plans are for
     UniformPlan plans[kSampleBatchQuads];
 };
 
