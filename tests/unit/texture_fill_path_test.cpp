@@ -144,7 +144,9 @@ struct Scene {
 
     Scene(const CascadeCase& cascade, D3DFORMAT format, bool blend, bool depthTest, bool alphaOne = false) {
         for (unsigned i = 0; i < color.size(); ++i) color[i] = 0x01000000u * (i * 37u % 256u) + i * 0x00010203u * 7u;
-        for (unsigned i = 0; i < depth.size(); ++i) depth[i] = (i % 3 == 0) ? 0.25f : 0.75f;
+        // The top half passes a LESS test of the planes' z everywhere (whole
+        // quads and pairs pass), the bottom half in two of three pixels.
+        for (unsigned i = 0; i < depth.size(); ++i) depth[i] = (i % 3 == 0 && i >= depth.size() / 2) ? 0.25f : 0.75f;
         TextureStageState stageState;
         stageState.Reset();
         TextureStageStateValues states = stageState.stages;

@@ -264,26 +264,60 @@ SOFT9_FILL_PAIRS_INLINE void RunPairChannel(const PairOperation& operation, unsi
                     fill_pairs::ClampUnit(operation.modulate ? _mm256_mul_ps(x1, PairChannel(operation.x2, c)) : x1));
 }
 
-// The per-quad part of a batch (ShadeTextureQuadsWith's, without tests and
-// extras) two quads at a time: quads k and k + 1 in the lanes 0-3 and 4-7
-// (an odd last quad in both halves), the same steps per lane as one quad;
-// the merge a pair's where both quads are full and adjacent, else per quad.
-template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight>
-__attribute__((target("avx2"))) void ShadePendingPairs(const ColorTargetView& target, const FillCascade& cascade,
-                                                       const PairCascade& operations, const FillPlanes& fill,
-                                                       const PendingQuad* pending, unsigned pendingCount,
-                                                       const StageColors (*texels)[kSampleBatchQuads],
-                                                       FillRegisterPairs& registers) {
+// What the merge of a pair needs besides the colors: the merger, and for
+// Tests the depth / stencil test's inputs (z's plane at the batch's row
+// when readsZ) and whether pixels are counted.
+struct PairMergeInputs {
+    const PixelPipelineSetup& setup;
+    const MergePrimitive& primitive;
+    const FillPlaneLanes& z;
+    bool readsZ, counting;
+};
+
+// One quad's merge with its color in registers (MergeFillQuad's steps:
+// the tests where Tests, then the blend or store); returns the pixels
+// written.
+template <bool HasAlpha, bool Blend, bool AlphaOne, bool Tests>
+[[gnu::always_inline]] inline QuadMask MergeOneOfPair(const PairMergeInputs& in, const PendingQuad& p, __m128 r,
+                                                      __m128 g, __m128 b, __m128 a) {
+    QuadMask live = p.live;
+    if constexpr (Tests) {
+        alignas(16) float depth[kQuadPixels];
+        if (in.readsZ) _mm_store_ps(depth, in.z.At(p.x));
+        live = DepthStencilQuad(in.setup.merger.depthStencil, unsigned(p.quad->x), unsigned(p.quad->y), live, depth,
+                                in.primitive.depthOffset, in.primitive.counterClockwise);
+        if (!live) return 0;
+    }
+    const ColorTargetView& target = in.setup.merger.targets[0].view;
+    uint8_t* const row0 = target.data + size_t(p.quad->y) * target.pitch + size_t(p.quad->x) * 4;
+    fill_pairs::MergeOne<HasAlpha, Blend, AlphaOne>(row0, target.pitch, live, r, g, b, a);
+    return live;
+}
+
+// The per-quad part of a batch (ShadeTextureQuadsWith's, without extras)
+// two quads at a time: quads k and k + 1 in the lanes 0-3 and 4-7 (an odd
+// last quad in both halves), the same steps per lane as one quad; the tests
+// per quad in quad order, the merge a pair's where both quads are adjacent
+// and every pixel of both passed, else per quad. Returns the pixels
+// written where counting.
+template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests>
+__attribute__((target("avx2"))) uint64_t ShadePendingPairs(const PairMergeInputs& in, const FillCascade& cascade,
+                                                           const PairCascade& operations, const FillPlanes& fill,
+                                                           const PendingQuad* pending, unsigned pendingCount,
+                                                           const StageColors (*texels)[kSampleBatchQuads],
+                                                           FillRegisterPairs& registers) {
     using namespace fill_pairs;
     PlanePair diffuse[4];
     if (fill.diffuse) {
         for (unsigned c = 0; c < 4; ++c) diffuse[c] = MakePlanePair(fill.lanes[c]);
     }
+    const ColorTargetView& target = in.setup.merger.targets[0].view;
     const unsigned stageCount = cascade.count();
     float* const current = &registers.current[0][0];
+    uint64_t passed = 0;
     for (unsigned k = 0; k < pendingCount; k += 2) {
-        const PendingQuad& p = pending[k];
-        const PendingQuad& q = pending[k + 1 < pendingCount ? k + 1 : k];
+        const unsigned second = k + 1 < pendingCount ? k + 1 : k;
+        const PendingQuad &p = pending[k], &q = pending[second];
         const __m256 x = Both(p.x, q.x), inverseQ = Both(p.inverseQ, q.inverseQ);
         if (fill.diffuse) {
             for (unsigned c = 0; c < 4; ++c) {
@@ -292,7 +326,6 @@ __attribute__((target("avx2"))) void ShadePendingPairs(const ColorTargetView& ta
                 _mm256_store_ps(registers.diffuse[c], Saturate(value));
             }
         }
-        const unsigned second = k + 1 < pendingCount ? k + 1 : k;
         for (unsigned i = 0; i < stageCount; ++i) {
             if (cascade.stage(i).sampler) {
                 for (unsigned c = 0; c < 4; ++c) {
@@ -308,21 +341,52 @@ __attribute__((target("avx2"))) void ShadePendingPairs(const ColorTargetView& ta
         // The merger's saturation of the color.
         const __m256 r = Saturate(_mm256_load_ps(registers.current[0])), g = Saturate(_mm256_load_ps(registers.current[1]));
         const __m256 b = Saturate(_mm256_load_ps(registers.current[2])), a = Saturate(_mm256_load_ps(registers.current[3]));
-        uint8_t* const row0 = target.data + size_t(p.quad->y) * target.pitch + size_t(p.quad->x) * 4;
-        if (second != k && p.live == kFullQuad && q.live == kFullQuad && q.quad->x == p.quad->x + 2) {
-            MergePair<HasAlpha, Blend, AlphaOne>(row0, target.pitch, r, g, b, a);
+        const bool adjacent = second != k && q.quad->y == p.quad->y && q.quad->x == p.quad->x + 2;
+        if (adjacent && p.live == kFullQuad && q.live == kFullQuad) {
+            // Distinct pixels: the two quads' tests are independent.
+            QuadMask liveP = kFullQuad, liveQ = kFullQuad;
+            if constexpr (Tests) {
+                alignas(16) float depth[2][kQuadPixels];
+                if (in.readsZ) {
+                    _mm_store_ps(depth[0], in.z.At(p.x));
+                    _mm_store_ps(depth[1], in.z.At(q.x));
+                }
+                const DepthStencilSetup& tests = in.setup.merger.depthStencil;
+                liveP = DepthStencilQuad(tests, unsigned(p.quad->x), unsigned(p.quad->y), liveP, depth[0],
+                                         in.primitive.depthOffset, in.primitive.counterClockwise);
+                liveQ = DepthStencilQuad(tests, unsigned(q.quad->x), unsigned(q.quad->y), liveQ, depth[1],
+                                         in.primitive.depthOffset, in.primitive.counterClockwise);
+            }
+            if (liveP == kFullQuad && liveQ == kFullQuad) {
+                uint8_t* const row0 = target.data + size_t(p.quad->y) * target.pitch + size_t(p.quad->x) * 4;
+                MergePair<HasAlpha, Blend, AlphaOne>(row0, target.pitch, r, g, b, a);
+                passed += 2 * kQuadPixels;
+                continue;
+            }
+            // Some pixel failed a test: each quad's passed pixels on their own.
+            const PendingQuad tested[2] = {{p.quad, liveP, p.x, p.inverseQ}, {q.quad, liveQ, q.x, q.inverseQ}};
+            for (unsigned h = 0; h < 2; ++h) {
+                if (!tested[h].live) continue;
+                passed += unsigned(__builtin_popcount(MergeOneOfPair<HasAlpha, Blend, AlphaOne, false>(
+                    in, tested[h], h ? _mm256_extractf128_ps(r, 1) : _mm256_castps256_ps128(r),
+                    h ? _mm256_extractf128_ps(g, 1) : _mm256_castps256_ps128(g),
+                    h ? _mm256_extractf128_ps(b, 1) : _mm256_castps256_ps128(b),
+                    h ? _mm256_extractf128_ps(a, 1) : _mm256_castps256_ps128(a))));
+            }
             continue;
         }
-        MergeOne<HasAlpha, Blend, AlphaOne>(row0, target.pitch, p.live, _mm256_castps256_ps128(r),
-                                            _mm256_castps256_ps128(g), _mm256_castps256_ps128(b),
-                                            _mm256_castps256_ps128(a));
+        // In quad order (the same quad twice in a batch: the second's tests
+        // and blend see the first's writes).
+        passed += unsigned(__builtin_popcount(MergeOneOfPair<HasAlpha, Blend, AlphaOne, Tests>(
+            in, p, _mm256_castps256_ps128(r), _mm256_castps256_ps128(g), _mm256_castps256_ps128(b),
+            _mm256_castps256_ps128(a))));
         if (second != k) {
-            uint8_t* const row1 = target.data + size_t(q.quad->y) * target.pitch + size_t(q.quad->x) * 4;
-            MergeOne<HasAlpha, Blend, AlphaOne>(row1, target.pitch, q.live, _mm256_extractf128_ps(r, 1),
-                                                _mm256_extractf128_ps(g, 1), _mm256_extractf128_ps(b, 1),
-                                                _mm256_extractf128_ps(a, 1));
+            passed += unsigned(__builtin_popcount(MergeOneOfPair<HasAlpha, Blend, AlphaOne, Tests>(
+                in, q, _mm256_extractf128_ps(r, 1), _mm256_extractf128_ps(g, 1), _mm256_extractf128_ps(b, 1),
+                _mm256_extractf128_ps(a, 1))));
         }
     }
+    return in.counting ? passed : 0;
 }
 #endif  // SOFT9_FILL_PAIRS
 
@@ -359,7 +423,8 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
     SampleBatchPlans plans[kTextureStageCount];  // the batch's level plans per coordinate source
 #if SOFT9_FILL_PAIRS
     // Without tests and extras, two quads per AVX2 register (the same bits).
-    const bool pairs = !Tests && !Extras && FillQuadPairsEnabled();
+    const bool pairs = !Extras && FillQuadPairsEnabled();
+    const PairMergeInputs pairMerge{setup, primitive, z, readsZ, counting};
     FillRegisterPairs pairRegisters;
     PairCascade pairOperations;
     if (pairs) {
@@ -391,11 +456,10 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
             SampleQuadsChannels(*stage.sampler, pendingCount, (1u << pendingCount) - 1, LodInput::Implicit, lanes);
         }
 #if SOFT9_FILL_PAIRS
-        if constexpr (!Tests && !Extras) {
+        if constexpr (!Extras) {
             if (pairs) {
-                ShadePendingPairs<HasAlpha, Blend, AlphaOne, UnitWeight>(setup.merger.targets[0].view, cascade,
-                                                                         pairOperations, fill, pending, pendingCount,
-                                                                         texels, pairRegisters);
+                passed += ShadePendingPairs<HasAlpha, Blend, AlphaOne, UnitWeight, Tests>(
+                    pairMerge, cascade, pairOperations, fill, pending, pendingCount, texels, pairRegisters);
                 pendingCount = 0;
                 return;
             }
