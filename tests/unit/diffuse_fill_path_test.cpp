@@ -212,6 +212,22 @@ TEST(DiffuseFillPath, InterpolatedQuadsMatchGeneralPathAndFormula) {
     }
 }
 
+// The general path's result for a triangle's quads: InterpolateQuad per
+// quad, then ShadeQuadsGeneral.
+void DrawGeneral(Scene& scene, const TriangleInterpolants& planes, const std::vector<RasterQuad>& raster) {
+    Batch batch;
+    for (const RasterQuad& quad : raster) {
+        QuadInterpolants interpolated{};
+        InterpolateQuad(planes, quad.x, quad.y, &interpolated);
+        batch.quads.push_back(interpolated);
+        batch.x.push_back(quad.x);
+        batch.y.push_back(quad.y);
+        batch.coverage.push_back(quad.coverage);
+    }
+    ShadeQuadsGeneral(scene.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
+                      batch.coverage.data(), unsigned(raster.size()));
+}
+
 // A triangle's planes: ShadeTriangleQuads against InterpolateQuad + the
 // general path, with q = 1 (pre-transformed 2D) and a perspective weight.
 TEST(DiffuseFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
@@ -239,17 +255,7 @@ TEST(DiffuseFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
         for (const Variant& v : kVariants) {
             Scene fused(v.format, v.blend, v.depthTest), general(v.format, v.blend, v.depthTest);
             ShadeTriangleQuads(fused.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
-            Batch batch;
-            for (const RasterQuad& quad : raster) {
-                QuadInterpolants interpolated{};
-                InterpolateQuad(planes, quad.x, quad.y, &interpolated);
-                batch.quads.push_back(interpolated);
-                batch.x.push_back(quad.x);
-                batch.y.push_back(quad.y);
-                batch.coverage.push_back(quad.coverage);
-            }
-            ShadeQuadsGeneral(general.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
-                              batch.coverage.data(), unsigned(raster.size()));
+            DrawGeneral(general, planes, raster);
             EXPECT_EQ(fused.color, general.color) << "unitWeight " << unitWeight;
             EXPECT_EQ(0, std::memcmp(fused.depth.data(), general.depth.data(), fused.depth.size() * 4));
         }
@@ -296,17 +302,7 @@ TEST(DiffuseFillPath, QuadPairsMatchSingleQuadsAndGeneralPath) {
             ShadeTriangleQuads(pairs.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
             UseFillQuadPairs(false);
             ShadeTriangleQuads(single.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
-            Batch batch;
-            for (const RasterQuad& quad : raster) {
-                QuadInterpolants interpolated{};
-                InterpolateQuad(planes, quad.x, quad.y, &interpolated);
-                batch.quads.push_back(interpolated);
-                batch.x.push_back(quad.x);
-                batch.y.push_back(quad.y);
-                batch.coverage.push_back(quad.coverage);
-            }
-            ShadeQuadsGeneral(general.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
-                              batch.coverage.data(), unsigned(raster.size()));
+            DrawGeneral(general, planes, raster);
             EXPECT_EQ(pairs.color, single.color) << "unitWeight " << unitWeight << " AVX2 " << pairsAvailable;
             EXPECT_EQ(single.color, general.color) << "unitWeight " << unitWeight;
         }
@@ -405,20 +401,6 @@ std::vector<RasterQuad> AllQuads() {
             raster.push_back({qx, qy, uint32_t(1 + (qx * 3 + qy * 5) % 15)});
     raster.push_back({2, 6, 15});  // a quad drawn twice (depth and blending see the first)
     return raster;
-}
-
-void DrawGeneral(Scene& scene, const TriangleInterpolants& planes, const std::vector<RasterQuad>& raster) {
-    Batch batch;
-    for (const RasterQuad& quad : raster) {
-        QuadInterpolants interpolated{};
-        InterpolateQuad(planes, quad.x, quad.y, &interpolated);
-        batch.quads.push_back(interpolated);
-        batch.x.push_back(quad.x);
-        batch.y.push_back(quad.y);
-        batch.coverage.push_back(quad.coverage);
-    }
-    ShadeQuadsGeneral(scene.setup, MergePrimitive{}, batch.quads.data(), batch.x.data(), batch.y.data(),
-                      batch.coverage.data(), unsigned(raster.size()));
 }
 
 TEST(DiffuseFillPath, SpecularAndFogMatchInterpolatedGeneralPath) {
