@@ -203,8 +203,9 @@ struct PendingQuad {
 
 #if SOFT9_FILL_PAIRS
 // The cascade two quads at a time (fill_quad_pairs.h), for batches without
-// tests and extras: FillRegisters with eight lanes per channel (channel c
-// at [c][0..7]), and each operation's sources resolved against them.
+// the specular add and fog: FillRegisters with eight lanes per channel
+// (channel c at [c][0..7]), and each operation's sources resolved against
+// them.
 struct FillRegisterPairs {
     alignas(32) float diffuse[4][8];
     alignas(32) float current[4][8];
@@ -422,7 +423,7 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
     uint64_t passed = 0;
     SampleBatchPlans plans[kTextureStageCount];  // the batch's level plans per coordinate source
 #if SOFT9_FILL_PAIRS
-    // Without tests and extras, two quads per AVX2 register (the same bits).
+    // Without the specular add and fog, two quads per AVX2 register (the same bits).
     const bool pairs = !Extras && FillQuadPairsEnabled();
     const PairMergeInputs pairMerge{setup, primitive, z, readsZ, counting};
     FillRegisterPairs pairRegisters;
