@@ -23,9 +23,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace soft9 {
@@ -262,12 +264,14 @@ TEST(DiffuseFillPath, TriangleQuadsMatchInterpolatedGeneralPath) {
     }
 }
 
-// The AVX2 form (fill_quad_pairs.h, pixel_pipeline_diffuse_fill_pairs.h: two adjacent full
-// quads of a row per register, for batches without tests and extras)
-// against the SSE2 form and the general path, bit for bit: rows of full
-// quads with partial quads, gaps and row changes between them, colors far
+// The AVX2 form (fill_quad_pairs.h, pixel_pipeline_diffuse_fill_pairs.h:
+// two adjacent full quads of a row per register, for batches without the
+// specular add and fog) against the SSE2 form and the general path, bit
+// for bit, with the pixels an occlusion query counts: rows of full quads
+// with partial quads, gaps and row changes between them, colors far
 // outside 0..1, infinite slopes (inf and NaN values), q = 1 and a
-// perspective weight.
+// perspective weight, a depth buffer whose top half passes everywhere
+// (whole pairs pass) and whose bottom half fails in a third of its pixels.
 TEST(DiffuseFillPath, QuadPairsMatchSingleQuadsAndGeneralPath) {
     const bool pairsAvailable = UseFillQuadPairs(true);
     for (bool unitWeight : {true, false}) {
@@ -296,15 +300,27 @@ TEST(DiffuseFillPath, QuadPairsMatchSingleQuadsAndGeneralPath) {
             }
         }
         for (const Variant& v : kVariants) {
-            if (v.depthTest) continue;  // (the tests keep the SSE2 form)
-            Scene pairs(v.format, v.blend, false), single(v.format, v.blend, false), general(v.format, v.blend, false);
+            Scene pairs(v.format, v.blend, v.depthTest), single(v.format, v.blend, v.depthTest),
+                general(v.format, v.blend, v.depthTest);
+            std::atomic<uint64_t> counts[3] = {{0}, {0}, {0}};
+            Scene* const scenes[3] = {&pairs, &single, &general};
+            for (unsigned k = 0; k < 3; ++k) {
+                for (unsigned i = 0; i < kSize * kSize / 2; ++i) scenes[k]->depth[i] = 0.75f;
+                scenes[k]->setup.occlusionSamples = &counts[k];
+            }
             UseFillQuadPairs(true);
             ShadeTriangleQuads(pairs.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
             UseFillQuadPairs(false);
             ShadeTriangleQuads(single.setup, planes, MergePrimitive{}, raster.data(), unsigned(raster.size()));
             DrawGeneral(general, planes, raster);
-            EXPECT_EQ(pairs.color, single.color) << "unitWeight " << unitWeight << " AVX2 " << pairsAvailable;
-            EXPECT_EQ(single.color, general.color) << "unitWeight " << unitWeight;
+            const std::string where = "unitWeight " + std::to_string(unitWeight) + ", depth " +
+                                      std::to_string(v.depthTest) + ", AVX2 " + std::to_string(pairsAvailable);
+            EXPECT_EQ(pairs.color, single.color) << where;
+            EXPECT_EQ(single.color, general.color) << where;
+            EXPECT_EQ(0, std::memcmp(pairs.depth.data(), general.depth.data(), pairs.depth.size() * 4)) << where;
+            EXPECT_EQ(counts[0].load(), counts[2].load()) << where;
+            EXPECT_EQ(counts[1].load(), counts[2].load()) << where;
+            EXPECT_GT(counts[0].load(), 0u) << where;
         }
     }
     UseFillQuadPairs(true);

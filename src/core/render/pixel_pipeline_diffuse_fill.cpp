@@ -158,20 +158,36 @@ uint64_t ShadeQuadsTested(const PixelPipelineSetup& setup, const MergePrimitive&
                : ShadeQuadsWith<HasAlpha, Blend, false>(setup, primitive, quads, quadX, quadY, coverage, count);
 }
 
+// The smallest batch the two-quad form takes: below it (small triangles,
+// a few quads, seldom two adjacent full ones) its per-batch set-up costs
+// more than it saves (geometry_lit: 1.2 % more instructions with 2).
+constexpr unsigned kPairBatchQuads = 8;
+
+// Two quads per AVX2 register where they allow (the same bits). Out of
+// line, so that the SSE2 loops stay inlined into their callers.
+template <bool HasAlpha, bool Blend>
+[[gnu::noinline]] uint64_t ShadeRasterQuadPairs(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                                                const MergePrimitive& primitive, const AttributePlane* const* diffuse,
+                                                const RasterQuad* quads, unsigned count, bool tests) {
+    if (planes.unitWeight) {
+        return tests ? ShadeDiffuseFillQuadPairs<HasAlpha, Blend, true, true>(setup, planes, primitive, diffuse, quads,
+                                                                              count)
+                     : ShadeDiffuseFillQuadPairs<HasAlpha, Blend, true, false>(setup, planes, primitive, diffuse,
+                                                                               quads, count);
+    }
+    return tests ? ShadeDiffuseFillQuadPairs<HasAlpha, Blend, false, true>(setup, planes, primitive, diffuse, quads,
+                                                                           count)
+                 : ShadeDiffuseFillQuadPairs<HasAlpha, Blend, false, false>(setup, planes, primitive, diffuse, quads,
+                                                                            count);
+}
+
 template <bool HasAlpha, bool Blend, bool Extras>
 uint64_t ShadeRasterQuadsTested(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                                 const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                                 DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
     const bool tests = NeedsTests(setup);
-    if (!Extras && !tests && FillQuadPairsEnabled()) {
-        // Two quads per AVX2 register where they allow (same bits; nothing counted).
-        if (planes.unitWeight) {
-            ShadeDiffuseFillQuadPairs<HasAlpha, Blend, true>(setup, planes, diffuse, quads, count);
-        } else {
-            ShadeDiffuseFillQuadPairs<HasAlpha, Blend, false>(setup, planes, diffuse, quads, count);
-        }
-        return 0;
-    }
+    if (!Extras && count >= kPairBatchQuads && FillQuadPairsEnabled())
+        return ShadeRasterQuadPairs<HasAlpha, Blend>(setup, planes, primitive, diffuse, quads, count, tests);
     if (planes.unitWeight) {
         return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, true, true, Extras>(setup, planes, primitive, diffuse,
                                                                                  extras, quads, count)
