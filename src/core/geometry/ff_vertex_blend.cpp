@@ -73,14 +73,24 @@ CameraSpaceGeometry BlendVertex(const VertexBlendSetup& setup, const Vec4* input
     Vec3 position = Xyz(inputs[kFfPosition0]);
     Vec3 normal = Xyz(inputs[kFfNormal0]);
 
+    const unsigned given = GivenWeights(setup.mode);
+    const bool useIndices = UsesMatrixIndices(setup);
+    if (given == 0 && !useIndices && setup.mode != D3DVBF_TWEENING && !setup.worldView.empty()) {
+        // One matrix, weight 1 (no blending: the usual draw). The loop
+        // below would give 0 + t * 1.0f per component, which is t + 0.0f
+        // bit for bit (x * 1.0f is x; adding +0 turns -0 into +0, as the
+        // sum from zero does), without its tables of weights and indices.
+        const Vec3 zero{0.0f, 0.0f, 0.0f};
+        return {zero + Xyz(TransformPoint(position, setup.worldView[0])),
+                zero + TransformDirection(normal, setup.normalMatrix[0])};
+    }
+
     if (setup.mode == D3DVBF_TWEENING) {
         const float t = setup.tweenFactor;
         position = Xyz(Lerp(inputs[kFfPosition0], inputs[kFfPosition1], t));
         normal = Xyz(Lerp(inputs[kFfNormal0], inputs[kFfNormal1], t));
     }
 
-    const unsigned given = GivenWeights(setup.mode);
-    const bool useIndices = UsesMatrixIndices(setup);
     float weights[kMaxBlendMatrices];
     unsigned matrices[kMaxBlendMatrices];
     float sum = 0.0f;

@@ -128,8 +128,26 @@ bool FetchVertex(const InputLayout& layout, const VertexStreamView* streams, con
                  Vec4* slots) {
     bool whole = true;
     for (const InputElement& element : layout.elements) {
-        const unsigned byteSize = DeclTypeByteSize(element.type);
         const VertexStreamView& stream = streams[element.stream];
+        if (element.type <= D3DDECLTYPE_FLOAT4) {
+            // FLOAT1..4 (types 0..3, the usual positions, normals and
+            // texture coordinates) here, without DecodeDeclType's calls
+            // and switches: the same floats, missing components 0, 0, 1.
+            static_assert(D3DDECLTYPE_FLOAT1 == 0 && D3DDECLTYPE_FLOAT4 == 3, "float types first");
+            const unsigned count = element.type + 1u;
+            const uint64_t begin =
+                uint64_t(streamElementIndex[element.stream]) * uint64_t(stream.stride) + uint64_t(element.offset);
+            const bool inside = stream.data != nullptr && begin + count * sizeof(float) <= uint64_t(stream.size);
+            whole = whole && inside;
+            Vec4 value = inside ? kDefault : kZero;
+            if (inside) {
+                float* components = &value.x;
+                for (unsigned i = 0; i < count; ++i) components[i] = LoadFloat(stream.data + begin, i);
+            }
+            slots[element.slot] = value;
+            continue;
+        }
+        const unsigned byteSize = DeclTypeByteSize(element.type);
         // 64-bit: a 32-bit index times a 32-bit stride plus offset and size
         // cannot wrap, so an index near 2^32 is seen to be out of range
         // instead of wrapping back into the buffer.
