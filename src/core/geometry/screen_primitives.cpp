@@ -323,9 +323,8 @@ public:
             // Trivial accept: inside near, far and the guard band.
         }
         if (shared_) {
-            for (uint32_t vertex : processed) {
-                if (!sharedValid_[vertex]) return;
-            }
+            // sharedValid holds 0 or 1: one AND instead of three tests.
+            if ((sharedValid_[processed[0]] & sharedValid_[processed[1]] & sharedValid_[processed[2]]) == 0) return;
             if (IsCulled(shared_[processed[0]], shared_[processed[1]], shared_[processed[2]], settings_.cullMode)) return;
             const uint32_t index[3] = {kSharedScreenVertex + processed[0], kSharedScreenVertex + processed[1],
                                        kSharedScreenVertex + processed[2]};

@@ -240,17 +240,22 @@ inline bool InOneQuad(const RasterRect& area) {
 // values are 64-bit, as TriangleEdges allows; no path choice, no batch.
 inline uint32_t OneQuadCoverage(const TriangleEdges& triangle, const RasterRect& area) {
     const int64_t quadX = area.x0 & ~1, quadY = area.y0 & ~1;
-    uint32_t outside = 0;
+    // Per pixel i (quadX + (i & 1), quadY + (i >> 1)) the three edge values
+    // OR-ed together: negative (outside) when any of them is.
+    int64_t any[4] = {0, 0, 0, 0};
     for (const EdgeFunction& edge : triangle.edge) {
         const int64_t value = edge.a * (quadX * kSubPixelScale - edge.originX) +
                               edge.b * (quadY * kSubPixelScale - edge.originY) - edge.bias;
         const int64_t stepX = edge.a * kSubPixelScale, stepY = edge.b * kSubPixelScale;
-        // Bit i for pixel (quadX + (i & 1), quadY + (i >> 1)): outside when negative.
-        outside |= static_cast<uint32_t>(static_cast<uint64_t>(value) >> 63) |
-                   static_cast<uint32_t>(static_cast<uint64_t>(value + stepX) >> 63) << 1 |
-                   static_cast<uint32_t>(static_cast<uint64_t>(value + stepY) >> 63) << 2 |
-                   static_cast<uint32_t>(static_cast<uint64_t>(value + stepX + stepY) >> 63) << 3;
+        any[0] |= value;
+        any[1] |= value + stepX;
+        any[2] |= value + stepY;
+        any[3] |= value + stepX + stepY;
     }
+    const uint32_t outside = static_cast<uint32_t>(static_cast<uint64_t>(any[0]) >> 63) |
+                             static_cast<uint32_t>(static_cast<uint64_t>(any[1]) >> 63) << 1 |
+                             static_cast<uint32_t>(static_cast<uint64_t>(any[2]) >> 63) << 2 |
+                             static_cast<uint32_t>(static_cast<uint64_t>(any[3]) >> 63) << 3;
     // Pixel rows and columns of the quad outside the area.
     const uint32_t rowMask = (quadY >= area.y0 ? 0x3u : 0u) | (quadY + 1 < area.y1 ? 0xCu : 0u);
     const uint32_t columnMask = (quadX >= area.x0 ? 0x5u : 0u) | (quadX + 1 < area.x1 ? 0xAu : 0u);

@@ -60,10 +60,13 @@ namespace {
 bool SetupEdgesAndBounds(const ScreenVertex& v0, const ScreenVertex& v1, const ScreenVertex& v2,
                          TriangleEdges* out) {
 #if defined(__SSE2__)
-    // InRasterRange and SnapToSubPixel on two coordinates per register:
-    // |c| <= 2^21 by clearing the sign (false for NaN, as fabs's compare),
-    // and per lane SnapToSubPixel's double operations (the conversion from
-    // float, * 256, + and - 1.5 * 2^52, the truncation to int64).
+    // InRasterRange and SnapToSubPixel on four coordinates per register:
+    // |c| <= 2^21 by clearing the sign (false for NaN, as fabs's compare).
+    // SnapToSubPixel rounds the exact c * 256 to an integer in the current
+    // rounding mode (to nearest, ties to even, by default); c * 256 is exact
+    // in float too (a power of two, |c * 256| <= 2^29), and CVTPS2DQ rounds
+    // it to an integer in the same mode: the same integers, without the
+    // conversions to double.
     static_assert(offsetof(ScreenVertex, y) == offsetof(ScreenVertex, x) + sizeof(float), "x, y adjacent");
     const auto loadXy = [](const ScreenVertex& v) {
         return _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&v.x));
@@ -73,12 +76,13 @@ bool SetupEdgesAndBounds(const ScreenVertex& v0, const ScreenVertex& v1, const S
     const int inRange01 = _mm_movemask_ps(_mm_cmple_ps(_mm_andnot_ps(signBit, xy01), limit));
     const int inRange2 = _mm_movemask_ps(_mm_cmple_ps(_mm_andnot_ps(signBit, xy2), limit));
     if (inRange01 != 0xf || (inRange2 & 3) != 3) return false;
-    const __m128d scale = _mm_set1_pd(static_cast<double>(kSubPixelScale)), bias = _mm_set1_pd(6755399441055744.0);
-    const __m128d xyPairs[3] = {_mm_cvtps_pd(xy01), _mm_cvtps_pd(_mm_movehl_ps(xy01, xy01)), _mm_cvtps_pd(xy2)};
+    const __m128 scale = _mm_set1_ps(static_cast<float>(kSubPixelScale));
+    alignas(16) int32_t snapped[8];
+    _mm_store_si128(reinterpret_cast<__m128i*>(snapped), _mm_cvtps_epi32(_mm_mul_ps(xy01, scale)));
+    _mm_store_si128(reinterpret_cast<__m128i*>(snapped + 4), _mm_cvtps_epi32(_mm_mul_ps(xy2, scale)));
     for (unsigned i = 0; i < 3; ++i) {
-        const __m128d rounded = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(xyPairs[i], scale), bias), bias);
-        out->x[i] = _mm_cvttsd_si64(rounded);
-        out->y[i] = _mm_cvttsd_si64(_mm_unpackhi_pd(rounded, rounded));
+        out->x[i] = snapped[2 * i];
+        out->y[i] = snapped[2 * i + 1];
     }
 #else
     const ScreenVertex* vertices[3] = {&v0, &v1, &v2};
@@ -97,18 +101,15 @@ bool SetupEdgesAndBounds(const ScreenVertex& v0, const ScreenVertex& v1, const S
     out->clockwise = area2 > 0;
     // The edges in the order that puts the interior on the E > 0 side: the
     // given order for a clockwise triangle, reversed otherwise.
-    // Edge i runs from vertex from[i] to vertex to[i].
-    // Clockwise: 0->1, 1->2, 2->0; counterclockwise: 0->2, 2->1, 1->0
-    // (written out: a table lookup per corner cost more than the edges).
-    if (out->clockwise) {
-        out->edge[0] = MakeEdge(x[0], y[0], x[1], y[1]);
-        out->edge[1] = MakeEdge(x[1], y[1], x[2], y[2]);
-        out->edge[2] = MakeEdge(x[2], y[2], x[0], y[0]);
-    } else {
-        out->edge[0] = MakeEdge(x[0], y[0], x[2], y[2]);
-        out->edge[1] = MakeEdge(x[2], y[2], x[1], y[1]);
-        out->edge[2] = MakeEdge(x[1], y[1], x[0], y[0]);
-    }
+    // Clockwise: 0->1, 1->2, 2->0; counterclockwise: 0->2, 2->1, 1->0,
+    // which is the clockwise order with vertices 1 and 2 swapped: two
+    // selects per coordinate (a table lookup per corner cost more).
+    const bool clockwise = out->clockwise;
+    const int64_t x1 = clockwise ? x[1] : x[2], y1 = clockwise ? y[1] : y[2];
+    const int64_t x2 = clockwise ? x[2] : x[1], y2 = clockwise ? y[2] : y[1];
+    out->edge[0] = MakeEdge(x[0], y[0], x1, y1);
+    out->edge[1] = MakeEdge(x1, y1, x2, y2);
+    out->edge[2] = MakeEdge(x2, y2, x[0], y[0]);
     const int64_t minX = std::min({x[0], x[1], x[2]}), maxX = std::max({x[0], x[1], x[2]});
     const int64_t minY = std::min({y[0], y[1], y[2]}), maxY = std::max({y[0], y[1], y[2]});
     const int64_t spread = std::max(maxX - minX, maxY - minY);

@@ -58,9 +58,78 @@ uint64_t ShadeQuadsWith(const PixelPipelineSetup& setup, const MergePrimitive& p
 // SPECULARENABLE) and the fog's.
 struct DiffuseFillExtras {
     bool specular = false;
-    FillPlaneLanes specularLanes[3];  // r, g, b
+    const AttributePlane* specularPlanes[3] = {nullptr, nullptr, nullptr};  // r, g, b
+    FillPlaneLanes specularLanes[3];  // of specularPlanes, for batches of more than one quad
     FillFogPlanes fog;
 };
+
+// A plane's values at the quad's pixels x, y: FillPlaneLanes's
+// (atOrigin + ddx * x) + ddy * y, for a batch of one quad (the pixel-sized
+// triangles of a dense mesh), where setting up the lanes and the row cost
+// more than the one evaluation.
+[[gnu::always_inline]] inline __m128 PlaneAt(const AttributePlane& plane, __m128 x, __m128 y) {
+    return _mm_add_ps(_mm_add_ps(_mm_set1_ps(plane.atOrigin), _mm_mul_ps(_mm_set1_ps(plane.ddx), x)),
+                      _mm_mul_ps(_mm_set1_ps(plane.ddy), y));
+}
+
+// ShadeRasterQuadsWith for one quad: the same operations on the same
+// values, the planes evaluated where they are read.
+template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests, bool Extras>
+uint64_t ShadeOneRasterQuadWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
+                                const MergePrimitive& primitive, const AttributePlane* const* diffuse,
+                                DiffuseFillExtras& extras, const RasterQuad& quad) {
+    const QuadMask live = quad.coverage & kFullQuad;
+    if (!live) return 0;
+    FillFogPlanes& fog = extras.fog;
+    const bool fogOn = Extras && fog.on();
+    const bool specular = Extras && extras.specular;
+    const bool readsZ = (Tests && setup.merger.depthStencil.run != nullptr) || (fogOn && fog.fromZ());
+    const __m128 y = FillPixelY(quad.y, planes.originY);
+    const __m128 x = FillPixelX(quad.x, planes.originX);
+    if constexpr (Extras) {
+        if (fogOn) fog.Row(y);
+    }
+    alignas(16) float depth[kQuadPixels];
+    __m128 zx = _mm_setzero_ps();
+    if (readsZ) {
+        zx = PlaneAt(planes.z, x, y);
+        _mm_store_ps(depth, zx);
+    }
+    __m128 vr = PlaneAt(*diffuse[0], x, y), vg = PlaneAt(*diffuse[1], x, y), vb = PlaneAt(*diffuse[2], x, y),
+           va = PlaneAt(*diffuse[3], x, y);
+    __m128 inverseQ = _mm_set1_ps(1.0f);
+    if constexpr (!UnitWeight) {
+        inverseQ = _mm_div_ps(_mm_set1_ps(1.0f), _mm_max_ps(PlaneAt(planes.weight, x, y),
+                                                            _mm_set1_ps(planes.minimumWeight)));
+        vr = _mm_mul_ps(vr, inverseQ);
+        vg = _mm_mul_ps(vg, inverseQ);
+        vb = _mm_mul_ps(vb, inverseQ);
+        va = _mm_mul_ps(va, inverseQ);
+    }
+    vr = SaturateLanes(vr);
+    vg = SaturateLanes(vg);
+    vb = SaturateLanes(vb);
+    va = SaturateLanes(va);
+    if constexpr (Extras) {
+        if (specular) {
+            const auto interpolate = [&](const AttributePlane& plane) {
+                const __m128 value = PlaneAt(plane, x, y);
+                if constexpr (UnitWeight) return value;
+                return _mm_mul_ps(value, inverseQ);
+            };
+            AddFillSpecular(SaturateLanes(interpolate(*extras.specularPlanes[0])),
+                            SaturateLanes(interpolate(*extras.specularPlanes[1])),
+                            SaturateLanes(interpolate(*extras.specularPlanes[2])), vr, vg, vb);
+        }
+        if (fogOn) fog.Apply<UnitWeight>(x, zx, inverseQ, vr, vg, vb);
+        vr = SaturateLanes(vr);
+        vg = SaturateLanes(vg);
+        vb = SaturateLanes(vb);
+    }
+    const QuadMask written = MergeFillQuad<HasAlpha, Blend, Tests>(
+        setup.merger, primitive, unsigned(quad.x), unsigned(quad.y), live, depth, vr, vg, vb, va);
+    return Tests && setup.occlusionSamples != nullptr ? CountPixels(written) : 0;
+}
 
 // Extras: the specular add or fog runs (false: neither, and the loop has
 // no branch for them).
@@ -68,6 +137,14 @@ template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests, bool Extras>
 uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                               const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                               DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
+    if (count == 1)
+        return ShadeOneRasterQuadWith<HasAlpha, Blend, UnitWeight, Tests, Extras>(setup, planes, primitive, diffuse,
+                                                                                  extras, quads[0]);
+    if constexpr (Extras) {
+        if (extras.specular) {
+            for (unsigned c = 0; c < 3; ++c) extras.specularLanes[c] = FillPlaneLanes(*extras.specularPlanes[c]);
+        }
+    }
     const bool counting = Tests && setup.occlusionSamples != nullptr;
     FillFogPlanes& fog = extras.fog;
     const bool fogOn = Extras && fog.on();
@@ -243,7 +320,7 @@ bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup&
         // Flat specular (constants) takes the general path.
         for (unsigned c = 0; c < 3; ++c) {
             if (!specular[c]) return false;
-            extras.specularLanes[c] = FillPlaneLanes(*specular[c]);
+            extras.specularPlanes[c] = specular[c];
         }
         extras.specular = true;
     }
