@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <memory>
 
 namespace soft9 {
@@ -45,30 +46,69 @@ std::vector<int64_t> SequentialVertices(uint64_t first, uint64_t count) {
     return sequence;
 }
 
+// The draw vertices base + index of `count` little-endian indices of
+// `Width` bytes, as a random-access iterator, so that a vector is built
+// straight from them (no fill of the whole vector first).
+template <typename Index>
+class IndexReader {
+public:
+    using iterator_category = std::random_access_iterator_tag;
+    using value_type = int64_t;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const int64_t*;
+    using reference = int64_t;
+
+    IndexReader(const uint8_t* at, int64_t base) : at_(at), base_(base) {}
+    int64_t operator*() const {
+        Index index;
+        std::memcpy(&index, at_, sizeof index);
+        return base_ + int64_t(index);
+    }
+    IndexReader& operator++() {
+        at_ += sizeof(Index);
+        return *this;
+    }
+    IndexReader operator++(int) {
+        IndexReader before = *this;
+        ++*this;
+        return before;
+    }
+    IndexReader& operator--() {
+        at_ -= sizeof(Index);
+        return *this;
+    }
+    IndexReader& operator+=(difference_type n) {
+        at_ += n * difference_type(sizeof(Index));
+        return *this;
+    }
+    difference_type operator-(const IndexReader& other) const {
+        return (at_ - other.at_) / difference_type(sizeof(Index));
+    }
+    bool operator==(const IndexReader& other) const { return at_ == other.at_; }
+    bool operator!=(const IndexReader& other) const { return at_ != other.at_; }
+
+private:
+    const uint8_t* at_;
+    int64_t base_;
+};
+
 // Vertex index of each draw vertex from an index list: base + index. An
 // index position at or past `available` indices reads -1 (no vertex).
 std::vector<int64_t> IndexedVertices(const uint8_t* indices, size_t available, bool index32, uint64_t start,
                                      uint64_t count, int64_t base) {
-    std::vector<int64_t> sequence(count, -1);  // -1: past the index buffer's end
-    // The positions inside the buffer first, in loops of one index width
-    // each (no per-index branch: they vectorize), the rest stays -1.
+    // The positions inside the buffer first, read into the vector as it is
+    // built, then -1 for the rest (past the index buffer's end).
     const uint64_t inside = start < available ? std::min<uint64_t>(count, available - start) : 0;
-    int64_t* out = sequence.data();
-    if (index32) {
-        const uint8_t* from = indices + start * 4;
-        for (uint64_t i = 0; i < inside; ++i) {
-            uint32_t index;
-            std::memcpy(&index, from + i * 4, 4);
-            out[i] = base + int64_t(index);
-        }
-    } else {
-        const uint8_t* from = indices + start * 2;
-        for (uint64_t i = 0; i < inside; ++i) {
-            uint16_t index;
-            std::memcpy(&index, from + i * 2, 2);
-            out[i] = base + int64_t(index);
-        }
+    std::vector<int64_t> sequence;
+    sequence.reserve(count);
+    if (inside != 0 && index32) {
+        const IndexReader<uint32_t> from(indices + start * 4, base);
+        sequence.assign(from, IndexReader<uint32_t>(indices + (start + inside) * 4, base));
+    } else if (inside != 0) {
+        const IndexReader<uint16_t> from(indices + start * 2, base);
+        sequence.assign(from, IndexReader<uint16_t>(indices + (start + inside) * 2, base));
     }
+    sequence.resize(count, -1);
     return sequence;
 }
 
