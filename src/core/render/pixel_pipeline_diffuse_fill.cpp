@@ -137,9 +137,6 @@ template <bool HasAlpha, bool Blend, bool UnitWeight, bool Tests, bool Extras>
 uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInterpolants& planes,
                               const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                               DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
-    if (count == 1)
-        return ShadeOneRasterQuadWith<HasAlpha, Blend, UnitWeight, Tests, Extras>(setup, planes, primitive, diffuse,
-                                                                                  extras, quads[0]);
     if constexpr (Extras) {
         if (extras.specular) {
             for (unsigned c = 0; c < 3; ++c) extras.specularLanes[c] = FillPlaneLanes(*extras.specularPlanes[c]);
@@ -238,6 +235,19 @@ uint64_t ShadeRasterQuadsTested(const PixelPipelineSetup& setup, const TriangleI
                                 const MergePrimitive& primitive, const AttributePlane* const* diffuse,
                                 DiffuseFillExtras& extras, const RasterQuad* quads, unsigned count) {
     const bool tests = NeedsTests(setup);
+    if (count == 1) {
+        // Before the batch loop's call, whose set-up a single quad does not need.
+        if (planes.unitWeight) {
+            return tests ? ShadeOneRasterQuadWith<HasAlpha, Blend, true, true, Extras>(setup, planes, primitive, diffuse,
+                                                                                       extras, quads[0])
+                         : ShadeOneRasterQuadWith<HasAlpha, Blend, true, false, Extras>(setup, planes, primitive,
+                                                                                        diffuse, extras, quads[0]);
+        }
+        return tests ? ShadeOneRasterQuadWith<HasAlpha, Blend, false, true, Extras>(setup, planes, primitive, diffuse,
+                                                                                    extras, quads[0])
+                     : ShadeOneRasterQuadWith<HasAlpha, Blend, false, false, Extras>(setup, planes, primitive, diffuse,
+                                                                                     extras, quads[0]);
+    }
     if (planes.unitWeight) {
         return tests ? ShadeRasterQuadsWith<HasAlpha, Blend, true, true, Extras>(setup, planes, primitive, diffuse,
                                                                                  extras, quads, count)
@@ -304,6 +314,9 @@ bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup&
     // on this path.
     const AttributePlane* diffuse[4] = {nullptr, nullptr, nullptr, nullptr};
     const AttributePlane* specular[4] = {nullptr, nullptr, nullptr, nullptr};
+    // In slot order (the usual layout) every plane read is there; otherwise
+    // a search, and a missing plane (flat colors are constants) takes the
+    // general path.
     if (!InSlotOrder(planes, kVaryingDiffuse, 0, diffuse) ||
         (setup.specularEnable && !InSlotOrder(planes, kVaryingSpecular, 4, specular))) {
         for (unsigned j = 0; j < planes.perspectiveCount; ++j) {
@@ -311,17 +324,14 @@ bool ShadeDiffuseFillRasterQuads(DiffuseFillPath path, const PixelPipelineSetup&
             if (component / 4 == kVaryingDiffuse) diffuse[component % 4] = &planes.perspective[j];
             if (component / 4 == kVaryingSpecular) specular[component % 4] = &planes.perspective[j];
         }
-    }
-    for (const AttributePlane* plane : diffuse) {
-        if (!plane) return false;
+        for (const AttributePlane* plane : diffuse) {
+            if (!plane) return false;
+        }
+        if (setup.specularEnable && (!specular[0] || !specular[1] || !specular[2])) return false;
     }
     DiffuseFillExtras extras;
     if (setup.specularEnable) {
-        // Flat specular (constants) takes the general path.
-        for (unsigned c = 0; c < 3; ++c) {
-            if (!specular[c]) return false;
-            extras.specularPlanes[c] = specular[c];
-        }
+        for (unsigned c = 0; c < 3; ++c) extras.specularPlanes[c] = specular[c];
         extras.specular = true;
     }
     if (setup.merger.fog.kind != PixelFogKind::None &&
