@@ -94,12 +94,14 @@ private:
 
 // Vertex index of each draw vertex from an index list: base + index. An
 // index position at or past `available` indices reads -1 (no vertex).
-std::vector<int64_t> IndexedVertices(const uint8_t* indices, size_t available, bool index32, uint64_t start,
-                                     uint64_t count, int64_t base) {
+// Into *out, whose storage is reused.
+void IndexedVertices(const uint8_t* indices, size_t available, bool index32, uint64_t start, uint64_t count,
+                     int64_t base, std::vector<int64_t>* out) {
     // The positions inside the buffer first, read into the vector as it is
     // built, then -1 for the rest (past the index buffer's end).
     const uint64_t inside = start < available ? std::min<uint64_t>(count, available - start) : 0;
-    std::vector<int64_t> sequence;
+    std::vector<int64_t>& sequence = *out;
+    sequence.clear();
     sequence.reserve(count);
     if (inside != 0 && index32) {
         const IndexReader<uint32_t> from(indices + start * 4, base);
@@ -109,8 +111,34 @@ std::vector<int64_t> IndexedVertices(const uint8_t* indices, size_t available, b
         sequence.assign(from, IndexReader<uint16_t>(indices + (start + inside) * 2, base));
     }
     sequence.resize(count, -1);
-    return sequence;
 }
+
+// The storage of the draws' vertex sequences, kept per thread for the next
+// draw (a draw never runs inside another on the same thread): a large
+// mesh's 24 MB of indices drawn every frame otherwise costs a fresh
+// allocation, its page faults and the kernel's zeroing, every frame.
+// Given back after a draw that uses less than a quarter of a large one.
+class KeptSequence {
+public:
+    // Lends the kept storage to `sequence` (empty).
+    explicit KeptSequence(std::vector<int64_t>* sequence) : sequence_(*sequence) { sequence_.swap(Storage()); }
+    ~KeptSequence() {
+        std::vector<int64_t>& storage = Storage();
+        storage.swap(sequence_);
+        constexpr size_t kKeptEntries = size_t{1} << 16;
+        if (storage.capacity() > kKeptEntries && storage.size() * 4 < storage.capacity())
+            std::vector<int64_t>().swap(storage);
+    }
+    KeptSequence(const KeptSequence&) = delete;
+    KeptSequence& operator=(const KeptSequence&) = delete;
+
+private:
+    static std::vector<int64_t>& Storage() {
+        thread_local std::vector<int64_t> storage;
+        return storage;
+    }
+    std::vector<int64_t>& sequence_;
+};
 
 // What a draw works in, kept per thread and reused by the next draw on it
 // (a draw never runs inside another on the same thread), so that a small
@@ -312,9 +340,10 @@ HRESULT STDMETHODCALLTYPE Device::DrawIndexedPrimitive(D3DPRIMITIVETYPE Primitiv
     DrawRequest request = BoundStreamsRequest(PrimitiveType, primCount, &buffers);
     const IndexBuffer& indices = *fixedFunction_.indices;
     buffers.indexStorage = indices.CurrentStorage();
-    request.sequence = IndexedVertices(buffers.indexStorage->Data(), indices.Size() / indices.IndexSize(),
-                                       indices.Format() == D3DFMT_INDEX32, startIndex,
-                                       VertexCountFor(PrimitiveType, primCount), BaseVertexIndex);
+    const KeptSequence kept(&request.sequence);
+    IndexedVertices(buffers.indexStorage->Data(), indices.Size() / indices.IndexSize(),
+                    indices.Format() == D3DFMT_INDEX32, startIndex, VertexCountFor(PrimitiveType, primCount),
+                    BaseVertexIndex, &request.sequence);
     // Instancing ("Efficiently Drawing Multiple Instances of Geometry"):
     // stream 0 marked INDEXEDDATA with the instance count; only indexed
     // draws instance.
@@ -363,8 +392,9 @@ HRESULT STDMETHODCALLTYPE Device::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE Primit
         request.streams[0].data = static_cast<const uint8_t*>(pVertexStreamZeroData);
         request.streams[0].size = size_t((uint64_t(MinVertexIndex) + NumVertices) * VertexStreamZeroStride);
         request.streams[0].stride = VertexStreamZeroStride;
-        request.sequence = IndexedVertices(static_cast<const uint8_t*>(pIndexData), size_t(indexCount),
-                                           IndexDataFormat == D3DFMT_INDEX32, 0, indexCount, 0);
+        const KeptSequence kept(&request.sequence);
+        IndexedVertices(static_cast<const uint8_t*>(pIndexData), size_t(indexCount),
+                        IndexDataFormat == D3DFMT_INDEX32, 0, indexCount, 0, &request.sequence);
         RunDraw(request);
     }
     UnbindStreamZero();

@@ -179,7 +179,7 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
     const uint64_t span = uint64_t(highestIndex - lowestIndex) + 1;
 
     // Scratch kept per thread for the next draw (a draw never runs inside
-    // another on the same thread); a large draw's is given back below.
+    // another on the same thread); see below for when it is given back.
     thread_local std::vector<int64_t> indices;
     thread_local std::vector<uint32_t> slotOf;
     indices.clear();
@@ -210,9 +210,15 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
     out->processed.resize(indices.size());
     out->valid.resize(indices.size());
     ProcessVertexList(source, setup, indices, out);
+    // Kept while the draws use a good part of it (the same large mesh
+    // frame after frame would otherwise allocate and fault its megabytes in
+    // again every frame), given back after a draw that uses less than a
+    // quarter of a large one.
     constexpr size_t kKeptEntries = 1u << 16;
-    if (indices.capacity() > kKeptEntries) std::vector<int64_t>().swap(indices);
-    if (slotOf.capacity() > kKeptEntries) std::vector<uint32_t>().swap(slotOf);
+    if (indices.capacity() > kKeptEntries && indices.size() * 4 < indices.capacity())
+        std::vector<int64_t>().swap(indices);
+    if (slotOf.capacity() > kKeptEntries && slotOf.size() * 4 < slotOf.capacity())
+        std::vector<uint32_t>().swap(slotOf);
 }
 
 void DropPrimitivesWithInvalidVertices(const DrawVertices& vertices, std::vector<AssembledPrimitive>* primitives,
