@@ -80,31 +80,34 @@ bool SetupEdgesAndBounds(const ScreenVertex& v0, const ScreenVertex& v1, const S
     alignas(16) int32_t snapped[8];
     _mm_store_si128(reinterpret_cast<__m128i*>(snapped), _mm_cvtps_epi32(_mm_mul_ps(xy01, scale)));
     _mm_store_si128(reinterpret_cast<__m128i*>(snapped + 4), _mm_cvtps_epi32(_mm_mul_ps(xy2, scale)));
-    for (unsigned i = 0; i < 3; ++i) {
-        out->x[i] = snapped[2 * i];
-        out->y[i] = snapped[2 * i + 1];
-    }
+    // In locals (registers) for the arithmetic below, which would otherwise
+    // reload them from *out after every store through it.
+    const int64_t x[3] = {snapped[0], snapped[2], snapped[4]};
+    const int64_t y[3] = {snapped[1], snapped[3], snapped[5]};
 #else
     const ScreenVertex* vertices[3] = {&v0, &v1, &v2};
+    int64_t x[3], y[3];
     for (unsigned i = 0; i < 3; ++i) {
         if (!InRasterRange(vertices[i]->x) || !InRasterRange(vertices[i]->y)) return false;
-        out->x[i] = SnapToSubPixel(vertices[i]->x);
-        out->y[i] = SnapToSubPixel(vertices[i]->y);
+        x[i] = SnapToSubPixel(vertices[i]->x);
+        y[i] = SnapToSubPixel(vertices[i]->y);
     }
 #endif
-    const int64_t* x = out->x;
-    const int64_t* y = out->y;
+    for (unsigned i = 0; i < 3; ++i) {
+        out->x[i] = x[i];
+        out->y[i] = y[i];
+    }
     // Twice the signed area; positive when clockwise on screen (y down), the
     // convention of screen_primitives' culling.
     const int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
     if (area2 == 0) return false;
-    out->clockwise = area2 > 0;
+    const bool clockwise = area2 > 0;
+    out->clockwise = clockwise;
     // The edges in the order that puts the interior on the E > 0 side: the
     // given order for a clockwise triangle, reversed otherwise.
     // Clockwise: 0->1, 1->2, 2->0; counterclockwise: 0->2, 2->1, 1->0,
     // which is the clockwise order with vertices 1 and 2 swapped: two
     // selects per coordinate (a table lookup per corner cost more).
-    const bool clockwise = out->clockwise;
     const int64_t x1 = clockwise ? x[1] : x[2], y1 = clockwise ? y[1] : y[2];
     const int64_t x2 = clockwise ? x[2] : x[1], y2 = clockwise ? y[2] : y[1];
     out->edge[0] = MakeEdge(x[0], y[0], x1, y1);

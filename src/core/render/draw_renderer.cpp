@@ -139,7 +139,11 @@ using TrianglePieceSource = std::function<TriangleSlice(unsigned piece, ScreenPr
 
 struct SetUpTriangle {
     TriangleEdges edges;
-    uint32_t primitive;  // index into the piece's screen primitives
+    // Its corners in the order given and its provoking vertex, found once
+    // at set-up for the tile pass (in the piece's or the shared vertices,
+    // which stay put until the group is drawn).
+    const ScreenVertex* corner[3];
+    const ScreenVertex* provoking;
     // Pixel-centre coverage only: when the triangle's pixels within the clip
     // rectangle lie in one quad (InOneQuad), that quad's coverage (never 0:
     // such a triangle without any is dropped at set-up); 0 otherwise. The
@@ -220,7 +224,10 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
                 continue;
             }
         }
-        triangle.primitive = primitive;
+        triangle.corner[0] = &v0;
+        triangle.corner[1] = &v1;
+        triangle.corner[2] = &v2;
+        triangle.provoking = &piece->slice.Vertex(p.provoking);
         const uint32_t index = uint32_t(piece->triangleCount++);
         piece->area += uint64_t(box.x1 - box.x0) * uint64_t(box.y1 - box.y0);
         // The box lies in the clip rectangle, so at or right of and below the
@@ -275,19 +282,17 @@ void PrepareShading(const TriangleDrawContext& context, TriangleShading* out) {
 
 // The planes and merge values of a set-up triangle, into a TriangleShading
 // that PrepareShading prepared.
-void SetUpShading(const TriangleDrawContext& context, const TriangleSlice& slice, const SetUpTriangle& triangle,
+void SetUpShading(const TriangleDrawContext& context, const SetUpTriangle& triangle,
                   TriangleShading* out) {
     const PixelPipelineSetup& setup = context.setup;
-    const ScreenPrimitive& p = slice.screen->primitives[triangle.primitive];
-    const ScreenVertex* corners[3] = {&slice.Vertex(p.vertex[0]), &slice.Vertex(p.vertex[1]),
-                                      &slice.Vertex(p.vertex[2])};
+    const ScreenVertex* corners[3] = {triangle.corner[0], triangle.corner[1], triangle.corner[2]};
     ScreenVertex wrapped[3];
     if (context.wrap) {
         for (unsigned i = 0; i < 3; ++i) wrapped[i] = *corners[i];
         ApplyCylindricalWrap(setup.wrap, wrapped, 3);
         for (unsigned i = 0; i < 3; ++i) corners[i] = &wrapped[i];
     }
-    SetupTrianglePlanes(triangle.edges, *corners[0], *corners[1], *corners[2], slice.Vertex(p.provoking),
+    SetupTrianglePlanes(triangle.edges, *corners[0], *corners[1], *corners[2], *triangle.provoking,
                         &out->interpolants);
     const float slope = std::max(std::fabs(out->interpolants.z.ddx), std::fabs(out->interpolants.z.ddy));
     out->merge.depthOffset = DepthBiasOffset(setup.merger.depthStencil, slope);
@@ -375,7 +380,7 @@ void RenderTriangleGroup(const TriangleDrawContext& context, const TrianglePiece
             if (bin == piece.bins.end() || bin->tile != tile) continue;
             for (uint32_t e = bin->begin; e < bin->end; ++e) {
                 const SetUpTriangle& triangle = piece.triangles[piece.binned[e]];
-                SetUpShading(context, piece.slice, triangle, &shading);
+                SetUpShading(context, triangle, &shading);
                 DrawTriangleInTile(context, triangle, shading, rect);
             }
         }
