@@ -294,7 +294,8 @@ void Device::RunDraw(const DrawRequest& request) {
             const size_t pieces = (drawn.size() + kScreenTrianglePiece - 1) / kScreenTrianglePiece;
             RenderScreenTrianglePieces(unsigned(pieces), [&](unsigned piece, ScreenPrimitives* out) {
                 const size_t first = size_t(piece) * kScreenTrianglePiece;
-                BuildScreenTrianglePiece(vertices.processed.data(), vertices.order.data(), drawn.data() + first,
+                BuildScreenTrianglePiece(vertices.processed.data(), vertices.processed.size(), vertices.order.data(),
+                                         drawn.data() + first,
                                          std::min(kScreenTrianglePiece, drawn.size() - first), settings, screenCache,
                                          out);
             }, screenCache.shared.data(), *pixels);

@@ -522,18 +522,14 @@ void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, 
     }
 }
 
-void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* order,
+void BuildScreenTrianglePiece(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
                               const AssembledPrimitive* primitives, size_t primitiveCount,
                               const GeometrySettings& settings, const ScreenVertexCache& codes, ScreenPrimitives* out) {
     StartOutput(PrimitiveClass::kTriangle, primitiveCount, out);
     if (primitiveCount == 0) return;
-    uint32_t highest = 0;
-    for (size_t i = 0; i < primitiveCount; ++i) {
-        const uint32_t* corner = primitives[i].vertex;
-        highest = std::max({highest, order[corner[0]], order[corner[1]], order[corner[2]]});
-    }
-    // The draw's shared screen vertices, when they were made.
-    if (codes.shared.size() > highest) {
+    // The draw's shared screen vertices, when they were made (for every
+    // processed vertex, so for every one the piece names).
+    if (vertexCount != 0 && codes.shared.size() == vertexCount) {
         ScreenPrimitiveBuilder builder(vertices, order, settings, codes, VertexSharing{}, out);
         builder.UseSharedVertices(codes.shared.data(), codes.sharedValid.data());
         for (size_t i = 0; i < primitiveCount; ++i) builder.Triangle(primitives[i]);
@@ -544,10 +540,11 @@ void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* o
     // (all kNone between pieces: the entries set are reset after the
     // piece). A piece whose span is too wide for the table maps every
     // corner on its own: the values are the same, there are only more.
-    uint32_t lowest = UINT32_MAX;
+    uint32_t lowest = UINT32_MAX, highest = 0;
     for (size_t i = 0; i < primitiveCount; ++i) {
         const uint32_t* corner = primitives[i].vertex;
         lowest = std::min({lowest, order[corner[0]], order[corner[1]], order[corner[2]]});
+        highest = std::max({highest, order[corner[0]], order[corner[1]], order[corner[2]]});
     }
     constexpr uint32_t kMaxSharedSpan = 1u << 18;
     thread_local std::vector<uint32_t> screenIndex;

@@ -142,7 +142,9 @@ void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, 
 // vertices among the piece's triangles only. The piece's screen triangles
 // are the ones BuildScreenPrimitives makes from the same primitives, in the
 // same order, with the same vertex values.
-void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* order,
+// `vertexCount` is the number of processed vertices (every order entry is
+// below it).
+void BuildScreenTrianglePiece(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
                               const AssembledPrimitive* primitives, size_t primitiveCount,
                               const GeometrySettings& settings, const ScreenVertexCache& codes, ScreenPrimitives* out);
 

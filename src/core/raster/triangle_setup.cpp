@@ -34,7 +34,8 @@ EdgeFunction MakeEdge(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
     edge.b = bx - ax;
     edge.originX = ax;
     edge.originY = ay;
-    const bool topOrLeft = edge.a > 0 || (edge.a == 0 && edge.b > 0);
+    // Non-short-circuit & and |: no branches (set-up runs per triangle).
+    const bool topOrLeft = (edge.a > 0) | ((edge.a == 0) & (edge.b > 0));
     edge.bias = topOrLeft ? 0 : 1;
     return edge;
 }
