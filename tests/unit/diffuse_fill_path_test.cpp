@@ -401,6 +401,50 @@ TEST(DiffuseFillPath, SpecularAndFogMatchInterpolatedGeneralPath) {
     }
 }
 
+// A batch of one quad (the pixel-sized triangles of a dense mesh) takes its
+// own form, which evaluates the planes where it reads them: quad by quad,
+// the same image and count as the general path's one batch.
+TEST(DiffuseFillPath, OneQuadBatchesMatchInterpolatedGeneralPath) {
+    const std::vector<RasterQuad> raster = AllQuads();
+    for (const FogCase& fog : FogCases()) {
+        for (unsigned form = 0; form < 16; ++form) {
+            const bool unitWeight = form & 1, specular = (form >> 1) & 1, rhwThroughZero = (form >> 2) & 1;
+            const bool slotOrder = (form >> 3) & 1;
+            const TriangleInterpolants planes =
+                SpecularFogPlanes(unitWeight, fog.factorVarying, rhwThroughZero, slotOrder);
+            for (const Variant& v : kVariants) {
+                Scene fused(v.format, v.blend, v.depthTest), general(v.format, v.blend, v.depthTest);
+                SetSpecularAndFog(fused, specular, fog);
+                SetSpecularAndFog(general, specular, fog);
+                const bool counting = (form & 4) == 0;
+                std::atomic<uint64_t> fusedCount{0}, generalCount{0};
+                if (counting) {
+                    fused.setup.occlusionSamples = &fusedCount;
+                    general.setup.occlusionSamples = &generalCount;
+                }
+                const std::string where = std::string(fog.name) + ", form " + std::to_string(form) + ", format " +
+                                          std::to_string(v.format) + ", blend " + std::to_string(v.blend) +
+                                          ", depth " + std::to_string(v.depthTest);
+                uint64_t passedSum = 0;
+                for (const RasterQuad& quad : raster) {
+                    uint64_t passed = 0;
+                    ASSERT_TRUE(ShadeDiffuseFillRasterQuads(fused.setup.fill.merge, fused.setup, planes,
+                                                            MergePrimitive{}, &quad, 1, &passed))
+                        << where;
+                    passedSum += passed;
+                }
+                DrawGeneral(general, planes, raster);
+                EXPECT_EQ(fused.color, general.color) << where;
+                EXPECT_EQ(0, std::memcmp(fused.depth.data(), general.depth.data(), fused.depth.size() * 4))
+                    << where;
+                if (counting) {
+                    EXPECT_EQ(passedSum, generalCount.load()) << where;
+                }
+            }
+        }
+    }
+}
+
 // Flat specular (constants) is not this path's: it declines the triangle,
 // drawing nothing, and ShadeTriangleQuads takes the general path.
 TEST(DiffuseFillPath, DeclinesFlatSpecular) {
