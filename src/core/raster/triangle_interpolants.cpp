@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <limits>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -113,7 +114,8 @@ private:
 };
 static_assert(sizeof(AttributePlane) == 3 * sizeof(float), "planes are three packed floats");
 
-bool UsableRhw(float rhw) { return std::isfinite(rhw) && rhw > 0.0f; }
+// Finite and positive: 0 < rhw <= FLT_MAX (false for NaN and infinities).
+bool UsableRhw(float rhw) { return (rhw > 0.0f) & (rhw <= std::numeric_limits<float>::max()); }
 
 #if !defined(__SSE2__)
 float Component(const Vec4& v, unsigned component) {
@@ -152,7 +154,8 @@ namespace {
 // (without their calls).
 inline void PerspectiveWeights(const ScreenVertex& v0, const ScreenVertex& v1, const ScreenVertex& v2, double* q) {
     q[0] = q[1] = q[2] = 1.0;
-    if (UsableRhw(v0.rhw) && UsableRhw(v1.rhw) && UsableRhw(v2.rhw)) {
+    // UsableRhw of the three, without a branch each.
+    if (UsableRhw(v0.rhw) & UsableRhw(v1.rhw) & UsableRhw(v2.rhw)) {
         const double largest = std::max(std::max<double>(v0.rhw, v1.rhw), double(v2.rhw));
         q[0] = v0.rhw / largest;
         q[1] = v1.rhw / largest;
@@ -204,7 +207,7 @@ __attribute__((target("avx"))) void SetupTrianglePlanesAvx(const TriangleEdges& 
                         _mm256_setr_pd(v2.z, v2.rhw, q[2], q[2]), &out->z);
     FinishWeight(q, out);
     const unsigned perspectiveSlots = out->perspectiveCount / 4;
-    const bool unitQ = q[0] == 1.0 && q[1] == 1.0 && q[2] == 1.0;  // v * 1.0 is v: no products
+    const bool unitQ = (q[0] == 1.0) & (q[1] == 1.0) & (q[2] == 1.0);  // v * 1.0 is v: no products
     const __m256d q0 = _mm256_set1_pd(q[0]), q1 = _mm256_set1_pd(q[1]), q2 = _mm256_set1_pd(q[2]);
     for (unsigned k = 0; k < perspectiveSlots; ++k) {
         const unsigned slot = out->perspectiveComponent[4 * k] >> 2;
@@ -270,7 +273,7 @@ void SetupTrianglePlanes(const TriangleEdges& edges, const ScreenVertex& v0, con
     // (equal rhw, the usual 3D draw, or unusable ones) leave v * q = v bit
     // for bit (a float converted to double times 1.0), so the products are
     // skipped.
-    const bool unitQ = q[0] == 1.0 && q[1] == 1.0 && q[2] == 1.0;
+    const bool unitQ = (q[0] == 1.0) & (q[1] == 1.0) & (q[2] == 1.0);
     const __m128d q0 = _mm_set1_pd(q[0]), q1 = _mm_set1_pd(q[1]), q2 = _mm_set1_pd(q[2]);
     for (unsigned k = 0; k < perspectiveSlots; ++k) {
         const unsigned slot = out->perspectiveComponent[4 * k] >> 2;

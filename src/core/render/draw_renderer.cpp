@@ -236,14 +236,18 @@ void SetUpAndBinPiece(const TriangleDrawContext& context, BinnedPiece* piece) {
         const unsigned c1 = unsigned(box.x1 - 1 - grid.x0) / unsigned(kRenderTileSize);
         const unsigned r0 = unsigned(box.y0 - grid.y0) / unsigned(kRenderTileSize);
         const unsigned r1 = unsigned(box.y1 - 1 - grid.y0) / unsigned(kRenderTileSize);
+        if (c0 == c1 && r0 == r1) {
+            // In one tile (nearly every small triangle): no per-tile test.
+            piece->entryTile.push_back(r0 * grid.columns + c0);
+            piece->entryTriangle.push_back(index);
+            continue;
+        }
         for (unsigned r = r0; r <= r1; ++r) {
             for (unsigned c = c0; c <= c1; ++c) {
                 const unsigned tile = r * grid.columns + c;
-                if (c0 != c1 || r0 != r1) {
-                    const RasterRect part = Intersect(grid.Rect(tile), clip);
-                    if (perSample ? !TriangleSamplesMayCoverRect(edges, part) : !TriangleMayCoverRect(edges, part))
-                        continue;
-                }
+                const RasterRect part = Intersect(grid.Rect(tile), clip);
+                if (perSample ? !TriangleSamplesMayCoverRect(edges, part) : !TriangleMayCoverRect(edges, part))
+                    continue;
                 piece->entryTile.push_back(tile);
                 piece->entryTriangle.push_back(index);
             }
