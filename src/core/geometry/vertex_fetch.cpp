@@ -134,17 +134,25 @@ bool FetchVertex(const InputLayout& layout, const VertexStreamView* streams, con
             // texture coordinates) here, without DecodeDeclType's calls
             // and switches: the same floats, missing components 0, 0, 1.
             static_assert(D3DDECLTYPE_FLOAT1 == 0 && D3DDECLTYPE_FLOAT4 == 3, "float types first");
+            static_assert(sizeof(Vec4) == 4 * sizeof(float), "x, y, z, w packed");
             const unsigned count = element.type + 1u;
             const uint64_t begin =
                 uint64_t(streamElementIndex[element.stream]) * uint64_t(stream.stride) + uint64_t(element.offset);
             const bool inside = stream.data != nullptr && begin + count * sizeof(float) <= uint64_t(stream.size);
             whole = whole && inside;
-            Vec4 value = inside ? kDefault : kZero;
+            Vec4& slot = slots[element.slot];
+            slot = inside ? kDefault : kZero;
             if (inside) {
-                float* components = &value.x;
-                for (unsigned i = 0; i < count; ++i) components[i] = LoadFloat(stream.data + begin, i);
+                // The components' bytes over the default's first ones (fixed
+                // sizes: no loop per float).
+                const uint8_t* bytes = stream.data + begin;
+                switch (count) {
+                case 1: std::memcpy(&slot, bytes, 4); break;
+                case 2: std::memcpy(&slot, bytes, 8); break;
+                case 3: std::memcpy(&slot, bytes, 12); break;
+                default: std::memcpy(&slot, bytes, 16); break;
+                }
             }
-            slots[element.slot] = value;
             continue;
         }
         const unsigned byteSize = DeclTypeByteSize(element.type);
