@@ -187,8 +187,10 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
         // The usual case (a mesh's indices cover a compact range): mark the
         // vertices used, process each once, map draw vertices to them.
         slotOf.assign(span, kOutOfRangeIndex);
+#pragma GCC unroll 4
         for (int64_t index : sequence) slotOf[size_t(index - lowest)] = 0;
         uint32_t next = 0;
+        indices.reserve(span);
         for (uint64_t offset = 0; offset < span; ++offset) {
             if (slotOf[offset] != 0) continue;
             slotOf[offset] = next++;
@@ -198,9 +200,18 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
         // slotOf is this thread's (thread_local): the workers get its data.
         const uint32_t* slots = slotOf.data();
         uint32_t* order = out->order.data();
-        forEachTask([&](size_t first, size_t stop) {
-            for (size_t i = first; i < stop; ++i) order[i] = slots[size_t(sequence[i] - lowest)];
-        });
+        if (next == span) {
+            // Every vertex of the range is used (a mesh's usual index
+            // list): the slot of index - lowest is index - lowest itself.
+            forEachTask([&](size_t first, size_t stop) {
+                for (size_t i = first; i < stop; ++i) order[i] = uint32_t(sequence[i] - lowest);
+            });
+        } else {
+            forEachTask([&](size_t first, size_t stop) {
+#pragma GCC unroll 4
+                for (size_t i = first; i < stop; ++i) order[i] = slots[size_t(sequence[i] - lowest)];
+            });
+        }
     } else {
         // Scattered indices: process per draw vertex, without sharing.
         indices = sequence;
