@@ -272,25 +272,29 @@ void Device::RunDraw(const DrawRequest& request) {
         }
         const std::vector<AssembledPrimitive>& drawn = *list;
         screenCache.Reset();
+        // Triangles drawn in pieces with solid fill (below) map every
+        // processed vertex to the screen once, on the workers, and the
+        // pieces name those vertices instead of copying them: in the same
+        // pass as the clip codes.
+        const bool piecewise = pixels && !drawObserver_ && primitiveClass == PrimitiveClass::kTriangle;
+        const bool solid = pixels && pixels->fillMode != D3DFILL_POINT && pixels->fillMode != D3DFILL_WIREFRAME;
+        const bool shareScreenVertices = piecewise && solid && drawn.size() > kScreenTrianglePiece;
         // The triangles' clip codes, once per processed vertex (on the
         // workers for a large draw); the clip status reads them too.
-        if (primitiveClass == PrimitiveClass::kTriangle)
+        if (shareScreenVertices) {
+            PrepareScreenVertexCodesAndShared(vertices.processed.data(), vertices.processed.size(), settings,
+                                              &screenCache);
+        } else if (primitiveClass == PrimitiveClass::kTriangle) {
             PrepareScreenVertexCodes(vertices.processed.data(), vertices.processed.size(), settings, &screenCache);
+        }
         if (!setup.pretransformed)
             AccumulateClipStatus(vertices, settings, screenCache.clipCodes.data(), screenCache.clipCodes.size(),
                                  &fixedFunction_.clipStatus.ClipUnion, &fixedFunction_.clipStatus.ClipIntersection);
-        if (pixels && !drawObserver_ && primitiveClass == PrimitiveClass::kTriangle) {
+        if (piecewise) {
             // Triangles are built into screen primitives piece by piece on
             // the workers, as they are set up and binned
             // (RenderScreenTrianglePieces): the same triangles in the same
             // order as the serial build below gives.
-            // With solid fill every processed vertex is mapped to the
-            // screen once, on the workers, and the pieces name those
-            // vertices instead of copying them.
-            const bool solid = pixels->fillMode != D3DFILL_POINT && pixels->fillMode != D3DFILL_WIREFRAME;
-            if (solid && drawn.size() > kScreenTrianglePiece)
-                PrepareSharedScreenVertices(vertices.processed.data(), vertices.processed.size(), settings,
-                                            &screenCache);
             const size_t pieces = (drawn.size() + kScreenTrianglePiece - 1) / kScreenTrianglePiece;
             RenderScreenTrianglePieces(unsigned(pieces), [&](unsigned piece, ScreenPrimitives* out) {
                 const size_t first = size_t(piece) * kScreenTrianglePiece;

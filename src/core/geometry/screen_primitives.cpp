@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <xmmintrin.h>
@@ -247,7 +248,7 @@ public:
           outside_(codes.outside.data()), sharing_(sharing) {}
 
     // Unclipped triangles name these screen vertices of the processed
-    // vertices (PrepareSharedScreenVertices) instead of making their own.
+    // vertices (PrepareScreenVertexCodesAndShared) instead of making their own.
     void UseSharedVertices(const ScreenVertex* shared, const uint8_t* valid) {
         shared_ = shared;
         sharedValid_ = valid;
@@ -467,21 +468,51 @@ void PrepareScreenVertexCodes(const ProcessedVertex* vertices, size_t vertexCoun
     WorkerPool::Instance().ParallelFor(unsigned((vertexCount + kCodesPerTask - 1) / kCodesPerTask), codeRange);
 }
 
-void PrepareSharedScreenVertices(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
-                                 ScreenVertexCache* cache) {
-    // Shared indices are kSharedScreenVertex + the processed vertex: a draw
-    // of more vertices than that (never seen: 400 GB of them) keeps its own.
-    if (vertexCount == 0 || vertexCount > kSharedScreenVertex || cache->shared.size() == vertexCount) return;
-    cache->shared.resize(vertexCount);
-    cache->sharedValid.resize(vertexCount);
+void PrepareScreenVertexCodesAndShared(const ProcessedVertex* vertices, size_t vertexCount,
+                                       const GeometrySettings& settings, ScreenVertexCache* cache) {
+    // The codes as PrepareScreenVertexCodes skips them; shared vertices
+    // unless made already (or too many to name: shared indices are
+    // kSharedScreenVertex + the processed vertex, and a draw of more
+    // vertices than that, never seen: 400 GB of them, keeps its own).
+    const bool codes = !settings.pretransformed && settings.clipping && cache->clipCodes.size() != vertexCount;
+    const bool shared = vertexCount != 0 && vertexCount <= kSharedScreenVertex && cache->shared.size() != vertexCount;
+    if (!codes && !shared) return;
+    if (codes) {
+        cache->clipCodes.resize(vertexCount);
+        cache->outside.resize(vertexCount);
+    }
+    if (shared) {
+        cache->shared.resize(vertexCount);
+        cache->sharedValid.resize(vertexCount);
+    }
     const ViewportMapping mapping(settings.viewport);
-    ScreenVertex* shared = cache->shared.data();
-    uint8_t* valid = cache->sharedValid.data();
-    const auto mapRange = [&](unsigned task) {
-        const size_t first = size_t(task) * kCodesPerTask, stop = std::min(vertexCount, first + kCodesPerTask);
-        for (size_t i = first; i < stop; ++i) valid[i] = MapUnclippedToScreen(vertices[i], settings, mapping, &shared[i]);
+    const ClipPlaneSet planes(settings, mapping);
+    DWORD* const clipCodes = cache->clipCodes.data();
+    uint32_t* const outside = cache->outside.data();
+    ScreenVertex* const screen = cache->shared.data();
+    uint8_t* const valid = cache->sharedValid.data();
+    // The loop for each choice of passes, without a test per vertex.
+    const auto run = [&](auto withCodes, auto withShared) {
+        WorkerPool::Instance().ParallelFor(unsigned((vertexCount + kCodesPerTask - 1) / kCodesPerTask),
+                                           [&](unsigned task) {
+            const size_t first = size_t(task) * kCodesPerTask, stop = std::min(vertexCount, first + kCodesPerTask);
+            for (size_t i = first; i < stop; ++i) {
+                if constexpr (decltype(withCodes)::value) {
+                    clipCodes[i] = ClipCodes(vertices[i].position, settings);
+                    outside[i] = planes.OutsideMask(vertices[i].position);
+                }
+                if constexpr (decltype(withShared)::value)
+                    valid[i] = MapUnclippedToScreen(vertices[i], settings, mapping, &screen[i]);
+            }
+        });
     };
-    WorkerPool::Instance().ParallelFor(unsigned((vertexCount + kCodesPerTask - 1) / kCodesPerTask), mapRange);
+    if (codes && shared) {
+        run(std::true_type{}, std::true_type{});
+    } else if (codes) {
+        run(std::true_type{}, std::false_type{});
+    } else {
+        run(std::false_type{}, std::true_type{});
+    }
 }
 
 namespace {

@@ -84,7 +84,7 @@ struct ScreenVertexCache {
     std::vector<uint32_t, DrawBufferAllocator<uint32_t>> outside;   // its clip-plane bits (screen_primitives.cpp)
     std::vector<uint32_t> screenIndex;    // its vertex in the current output, or kNone
     std::vector<uint32_t> inOutput;       // the processed vertices whose screenIndex is set
-    // PrepareSharedScreenVertices: per processed vertex its ScreenVertex, as
+    // PrepareScreenVertexCodesAndShared: per processed vertex its ScreenVertex, as
     // an unclipped triangle maps it, and whether it has one (a finite
     // position; w > 0 with clipping off); empty until prepared. Not zeroed
     // (DrawBufferAllocator): the workers that fill it touch its pages first.
@@ -105,21 +105,23 @@ struct ScreenVertexCache {
 // processed vertex); those below it name the piece's own vertices.
 constexpr uint32_t kSharedScreenVertex = 0x80000000u;
 
-// Fills the cache's shared screen vertices for the `vertexCount` processed
-// vertices, on the workers for a large draw. Pieces built afterwards
-// (BuildScreenTrianglePiece) name them instead of copying them, so each
-// processed vertex is mapped to the screen once per draw. Not for
-// primitives that go on to ApplyFillMode or a draw observer, which read
-// ScreenPrimitives::vertices only.
-void PrepareSharedScreenVertices(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
-                                 ScreenVertexCache* cache);
-
 // Fills the cache's clipCodes and outside for the `vertexCount` processed
 // vertices, unless they are there already (nothing for pre-transformed
 // vertices or with clipping off). Every vertex is independent of the others,
 // so a large draw's are spread over the worker threads.
 void PrepareScreenVertexCodes(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
                               ScreenVertexCache* cache);
+
+// PrepareScreenVertexCodes, and in the same pass over the vertices (each
+// processed vertex read once) the cache's shared screen vertices for the
+// `vertexCount` processed vertices, unless they are there already (none for
+// more than kSharedScreenVertex of them). Pieces built afterwards
+// (BuildScreenTrianglePiece) name the shared vertices instead of copying
+// them, so each processed vertex is mapped to the screen once per draw. Not
+// for primitives that go on to ApplyFillMode or a draw observer, which read
+// ScreenPrimitives::vertices only.
+void PrepareScreenVertexCodesAndShared(const ProcessedVertex* vertices, size_t vertexCount,
+                                       const GeometrySettings& settings, ScreenVertexCache* cache);
 
 // Runs steps 1-4 over `primitives`, whose vertex positions index `order`
 // (order[position] is the index into `vertices` of that draw vertex; this
@@ -137,7 +139,7 @@ void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, 
 // Triangles only, for building one draw's triangles in pieces on several
 // threads at once: `codes` holds the clip codes of PrepareScreenVertexCodes
 // and is only read (its screenIndex is not used). Unclipped triangles name
-// the shared screen vertices when PrepareSharedScreenVertices made them
+// the shared screen vertices when PrepareScreenVertexCodesAndShared made them
 // (indices from kSharedScreenVertex on), and otherwise share screen
 // vertices among the piece's triangles only. The piece's screen triangles
 // are the ones BuildScreenPrimitives makes from the same primitives, in the
