@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <memory>
 
 namespace soft9 {
@@ -45,32 +46,99 @@ std::vector<int64_t> SequentialVertices(uint64_t first, uint64_t count) {
     return sequence;
 }
 
+// The draw vertices base + index of `count` little-endian indices of
+// `Width` bytes, as a random-access iterator, so that a vector is built
+// straight from them (no fill of the whole vector first).
+template <typename Index>
+class IndexReader {
+public:
+    using iterator_category = std::random_access_iterator_tag;
+    using value_type = int64_t;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const int64_t*;
+    using reference = int64_t;
+
+    IndexReader(const uint8_t* at, int64_t base) : at_(at), base_(base) {}
+    int64_t operator*() const {
+        Index index;
+        std::memcpy(&index, at_, sizeof index);
+        return base_ + int64_t(index);
+    }
+    IndexReader& operator++() {
+        at_ += sizeof(Index);
+        return *this;
+    }
+    IndexReader operator++(int) {
+        IndexReader before = *this;
+        ++*this;
+        return before;
+    }
+    IndexReader& operator--() {
+        at_ -= sizeof(Index);
+        return *this;
+    }
+    IndexReader& operator+=(difference_type n) {
+        at_ += n * difference_type(sizeof(Index));
+        return *this;
+    }
+    difference_type operator-(const IndexReader& other) const {
+        return (at_ - other.at_) / difference_type(sizeof(Index));
+    }
+    bool operator==(const IndexReader& other) const { return at_ == other.at_; }
+    bool operator!=(const IndexReader& other) const { return at_ != other.at_; }
+
+private:
+    const uint8_t* at_;
+    int64_t base_;
+};
+
 // Vertex index of each draw vertex from an index list: base + index. An
 // index position at or past `available` indices reads -1 (no vertex).
-std::vector<int64_t> IndexedVertices(const uint8_t* indices, size_t available, bool index32, uint64_t start,
-                                     uint64_t count, int64_t base) {
-    std::vector<int64_t> sequence(count, -1);  // -1: past the index buffer's end
-    // The positions inside the buffer first, in loops of one index width
-    // each (no per-index branch: they vectorize), the rest stays -1.
+// Into *out, whose storage is reused.
+void IndexedVertices(const uint8_t* indices, size_t available, bool index32, uint64_t start, uint64_t count,
+                     int64_t base, std::vector<int64_t>* out) {
+    // The positions inside the buffer first, read into the vector as it is
+    // built, then -1 for the rest (past the index buffer's end).
     const uint64_t inside = start < available ? std::min<uint64_t>(count, available - start) : 0;
-    int64_t* out = sequence.data();
-    if (index32) {
-        const uint8_t* from = indices + start * 4;
-        for (uint64_t i = 0; i < inside; ++i) {
-            uint32_t index;
-            std::memcpy(&index, from + i * 4, 4);
-            out[i] = base + int64_t(index);
-        }
-    } else {
-        const uint8_t* from = indices + start * 2;
-        for (uint64_t i = 0; i < inside; ++i) {
-            uint16_t index;
-            std::memcpy(&index, from + i * 2, 2);
-            out[i] = base + int64_t(index);
-        }
+    std::vector<int64_t>& sequence = *out;
+    sequence.clear();
+    sequence.reserve(count);
+    if (inside != 0 && index32) {
+        const IndexReader<uint32_t> from(indices + start * 4, base);
+        sequence.assign(from, IndexReader<uint32_t>(indices + (start + inside) * 4, base));
+    } else if (inside != 0) {
+        const IndexReader<uint16_t> from(indices + start * 2, base);
+        sequence.assign(from, IndexReader<uint16_t>(indices + (start + inside) * 2, base));
     }
-    return sequence;
+    sequence.resize(count, -1);
 }
+
+// The storage of the draws' vertex sequences, kept per thread for the next
+// draw (a draw never runs inside another on the same thread): a large
+// mesh's 24 MB of indices drawn every frame otherwise costs a fresh
+// allocation, its page faults and the kernel's zeroing, every frame.
+// Given back after a draw that uses less than a quarter of a large one.
+class KeptSequence {
+public:
+    // Lends the kept storage to `sequence` (empty).
+    explicit KeptSequence(std::vector<int64_t>* sequence) : sequence_(*sequence) { sequence_.swap(Storage()); }
+    ~KeptSequence() {
+        std::vector<int64_t>& storage = Storage();
+        storage.swap(sequence_);
+        constexpr size_t kKeptEntries = size_t{1} << 16;
+        if (storage.capacity() > kKeptEntries && storage.size() * 4 < storage.capacity())
+            std::vector<int64_t>().swap(storage);
+    }
+    KeptSequence(const KeptSequence&) = delete;
+    KeptSequence& operator=(const KeptSequence&) = delete;
+
+private:
+    static std::vector<int64_t>& Storage() {
+        thread_local std::vector<int64_t> storage;
+        return storage;
+    }
+    std::vector<int64_t>& sequence_;
+};
 
 // What a draw works in, kept per thread and reused by the next draw on it
 // (a draw never runs inside another on the same thread), so that a small
@@ -204,29 +272,34 @@ void Device::RunDraw(const DrawRequest& request) {
         }
         const std::vector<AssembledPrimitive>& drawn = *list;
         screenCache.Reset();
+        // Triangles drawn in pieces with solid fill (below) map every
+        // processed vertex to the screen once, on the workers, and the
+        // pieces name those vertices instead of copying them: in the same
+        // pass as the clip codes.
+        const bool piecewise = pixels && !drawObserver_ && primitiveClass == PrimitiveClass::kTriangle;
+        const bool solid = pixels && pixels->fillMode != D3DFILL_POINT && pixels->fillMode != D3DFILL_WIREFRAME;
+        const bool shareScreenVertices = piecewise && solid && drawn.size() > kScreenTrianglePiece;
         // The triangles' clip codes, once per processed vertex (on the
         // workers for a large draw); the clip status reads them too.
-        if (primitiveClass == PrimitiveClass::kTriangle)
+        if (shareScreenVertices) {
+            PrepareScreenVertexCodesAndShared(vertices.processed.data(), vertices.processed.size(), settings,
+                                              &screenCache);
+        } else if (primitiveClass == PrimitiveClass::kTriangle) {
             PrepareScreenVertexCodes(vertices.processed.data(), vertices.processed.size(), settings, &screenCache);
+        }
         if (!setup.pretransformed)
             AccumulateClipStatus(vertices, settings, screenCache.clipCodes.data(), screenCache.clipCodes.size(),
                                  &fixedFunction_.clipStatus.ClipUnion, &fixedFunction_.clipStatus.ClipIntersection);
-        if (pixels && !drawObserver_ && primitiveClass == PrimitiveClass::kTriangle) {
+        if (piecewise) {
             // Triangles are built into screen primitives piece by piece on
             // the workers, as they are set up and binned
             // (RenderScreenTrianglePieces): the same triangles in the same
             // order as the serial build below gives.
-            // With solid fill every processed vertex is mapped to the
-            // screen once, on the workers, and the pieces name those
-            // vertices instead of copying them.
-            const bool solid = pixels->fillMode != D3DFILL_POINT && pixels->fillMode != D3DFILL_WIREFRAME;
-            if (solid && drawn.size() > kScreenTrianglePiece)
-                PrepareSharedScreenVertices(vertices.processed.data(), vertices.processed.size(), settings,
-                                            &screenCache);
             const size_t pieces = (drawn.size() + kScreenTrianglePiece - 1) / kScreenTrianglePiece;
             RenderScreenTrianglePieces(unsigned(pieces), [&](unsigned piece, ScreenPrimitives* out) {
                 const size_t first = size_t(piece) * kScreenTrianglePiece;
-                BuildScreenTrianglePiece(vertices.processed.data(), vertices.order.data(), drawn.data() + first,
+                BuildScreenTrianglePiece(vertices.processed.data(), vertices.processed.size(), vertices.order.data(),
+                                         drawn.data() + first,
                                          std::min(kScreenTrianglePiece, drawn.size() - first), settings, screenCache,
                                          out);
             }, screenCache.shared.data(), *pixels);
@@ -272,9 +345,10 @@ HRESULT STDMETHODCALLTYPE Device::DrawIndexedPrimitive(D3DPRIMITIVETYPE Primitiv
     DrawRequest request = BoundStreamsRequest(PrimitiveType, primCount, &buffers);
     const IndexBuffer& indices = *fixedFunction_.indices;
     buffers.indexStorage = indices.CurrentStorage();
-    request.sequence = IndexedVertices(buffers.indexStorage->Data(), indices.Size() / indices.IndexSize(),
-                                       indices.Format() == D3DFMT_INDEX32, startIndex,
-                                       VertexCountFor(PrimitiveType, primCount), BaseVertexIndex);
+    const KeptSequence kept(&request.sequence);
+    IndexedVertices(buffers.indexStorage->Data(), indices.Size() / indices.IndexSize(),
+                    indices.Format() == D3DFMT_INDEX32, startIndex, VertexCountFor(PrimitiveType, primCount),
+                    BaseVertexIndex, &request.sequence);
     // Instancing ("Efficiently Drawing Multiple Instances of Geometry"):
     // stream 0 marked INDEXEDDATA with the instance count; only indexed
     // draws instance.
@@ -323,8 +397,9 @@ HRESULT STDMETHODCALLTYPE Device::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE Primit
         request.streams[0].data = static_cast<const uint8_t*>(pVertexStreamZeroData);
         request.streams[0].size = size_t((uint64_t(MinVertexIndex) + NumVertices) * VertexStreamZeroStride);
         request.streams[0].stride = VertexStreamZeroStride;
-        request.sequence = IndexedVertices(static_cast<const uint8_t*>(pIndexData), size_t(indexCount),
-                                           IndexDataFormat == D3DFMT_INDEX32, 0, indexCount, 0);
+        const KeptSequence kept(&request.sequence);
+        IndexedVertices(static_cast<const uint8_t*>(pIndexData), size_t(indexCount),
+                        IndexDataFormat == D3DFMT_INDEX32, 0, indexCount, 0, &request.sequence);
         RunDraw(request);
     }
     UnbindStreamZero();

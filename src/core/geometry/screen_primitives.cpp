@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <xmmintrin.h>
@@ -247,7 +248,7 @@ public:
           outside_(codes.outside.data()), sharing_(sharing) {}
 
     // Unclipped triangles name these screen vertices of the processed
-    // vertices (PrepareSharedScreenVertices) instead of making their own.
+    // vertices (PrepareScreenVertexCodesAndShared) instead of making their own.
     void UseSharedVertices(const ScreenVertex* shared, const uint8_t* valid) {
         shared_ = shared;
         sharedValid_ = valid;
@@ -304,7 +305,9 @@ public:
         out_->primitives.push_back({{first, second, second}, provokingIndex});
     }
 
-    void Triangle(const AssembledPrimitive& primitive) {
+    // Inlined into the loops over a piece's triangles (a call per triangle
+    // and its register saves cost about a tenth of the work).
+    [[gnu::always_inline]] void Triangle(const AssembledPrimitive& primitive) {
         const int provoking = ProvokingCorner(primitive, 3);
         const uint32_t processed[3] = {order_[primitive.vertex[0]], order_[primitive.vertex[1]],
                                        order_[primitive.vertex[2]]};
@@ -323,9 +326,8 @@ public:
             // Trivial accept: inside near, far and the guard band.
         }
         if (shared_) {
-            for (uint32_t vertex : processed) {
-                if (!sharedValid_[vertex]) return;
-            }
+            // sharedValid holds 0 or 1: one AND instead of three tests.
+            if ((sharedValid_[processed[0]] & sharedValid_[processed[1]] & sharedValid_[processed[2]]) == 0) return;
             if (IsCulled(shared_[processed[0]], shared_[processed[1]], shared_[processed[2]], settings_.cullMode)) return;
             const uint32_t index[3] = {kSharedScreenVertex + processed[0], kSharedScreenVertex + processed[1],
                                        kSharedScreenVertex + processed[2]};
@@ -466,21 +468,51 @@ void PrepareScreenVertexCodes(const ProcessedVertex* vertices, size_t vertexCoun
     WorkerPool::Instance().ParallelFor(unsigned((vertexCount + kCodesPerTask - 1) / kCodesPerTask), codeRange);
 }
 
-void PrepareSharedScreenVertices(const ProcessedVertex* vertices, size_t vertexCount, const GeometrySettings& settings,
-                                 ScreenVertexCache* cache) {
-    // Shared indices are kSharedScreenVertex + the processed vertex: a draw
-    // of more vertices than that (never seen: 400 GB of them) keeps its own.
-    if (vertexCount == 0 || vertexCount > kSharedScreenVertex || cache->shared.size() == vertexCount) return;
-    cache->shared.resize(vertexCount);
-    cache->sharedValid.resize(vertexCount);
+void PrepareScreenVertexCodesAndShared(const ProcessedVertex* vertices, size_t vertexCount,
+                                       const GeometrySettings& settings, ScreenVertexCache* cache) {
+    // The codes as PrepareScreenVertexCodes skips them; shared vertices
+    // unless made already (or too many to name: shared indices are
+    // kSharedScreenVertex + the processed vertex, and a draw of more
+    // vertices than that, never seen: 400 GB of them, keeps its own).
+    const bool codes = !settings.pretransformed && settings.clipping && cache->clipCodes.size() != vertexCount;
+    const bool shared = vertexCount != 0 && vertexCount <= kSharedScreenVertex && cache->shared.size() != vertexCount;
+    if (!codes && !shared) return;
+    if (codes) {
+        cache->clipCodes.resize(vertexCount);
+        cache->outside.resize(vertexCount);
+    }
+    if (shared) {
+        cache->shared.resize(vertexCount);
+        cache->sharedValid.resize(vertexCount);
+    }
     const ViewportMapping mapping(settings.viewport);
-    ScreenVertex* shared = cache->shared.data();
-    uint8_t* valid = cache->sharedValid.data();
-    const auto mapRange = [&](unsigned task) {
-        const size_t first = size_t(task) * kCodesPerTask, stop = std::min(vertexCount, first + kCodesPerTask);
-        for (size_t i = first; i < stop; ++i) valid[i] = MapUnclippedToScreen(vertices[i], settings, mapping, &shared[i]);
+    const ClipPlaneSet planes(settings, mapping);
+    DWORD* const clipCodes = cache->clipCodes.data();
+    uint32_t* const outside = cache->outside.data();
+    ScreenVertex* const screen = cache->shared.data();
+    uint8_t* const valid = cache->sharedValid.data();
+    // The loop for each choice of passes, without a test per vertex.
+    const auto run = [&](auto withCodes, auto withShared) {
+        WorkerPool::Instance().ParallelFor(unsigned((vertexCount + kCodesPerTask - 1) / kCodesPerTask),
+                                           [&](unsigned task) {
+            const size_t first = size_t(task) * kCodesPerTask, stop = std::min(vertexCount, first + kCodesPerTask);
+            for (size_t i = first; i < stop; ++i) {
+                if constexpr (decltype(withCodes)::value) {
+                    clipCodes[i] = ClipCodes(vertices[i].position, settings);
+                    outside[i] = planes.OutsideMask(vertices[i].position);
+                }
+                if constexpr (decltype(withShared)::value)
+                    valid[i] = MapUnclippedToScreen(vertices[i], settings, mapping, &screen[i]);
+            }
+        });
     };
-    WorkerPool::Instance().ParallelFor(unsigned((vertexCount + kCodesPerTask - 1) / kCodesPerTask), mapRange);
+    if (codes && shared) {
+        run(std::true_type{}, std::true_type{});
+    } else if (codes) {
+        run(std::true_type{}, std::false_type{});
+    } else {
+        run(std::false_type{}, std::true_type{});
+    }
 }
 
 namespace {
@@ -521,18 +553,14 @@ void BuildScreenPrimitives(const ProcessedVertex* vertices, size_t vertexCount, 
     }
 }
 
-void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* order,
+void BuildScreenTrianglePiece(const ProcessedVertex* vertices, size_t vertexCount, const uint32_t* order,
                               const AssembledPrimitive* primitives, size_t primitiveCount,
                               const GeometrySettings& settings, const ScreenVertexCache& codes, ScreenPrimitives* out) {
     StartOutput(PrimitiveClass::kTriangle, primitiveCount, out);
     if (primitiveCount == 0) return;
-    uint32_t highest = 0;
-    for (size_t i = 0; i < primitiveCount; ++i) {
-        const uint32_t* corner = primitives[i].vertex;
-        highest = std::max({highest, order[corner[0]], order[corner[1]], order[corner[2]]});
-    }
-    // The draw's shared screen vertices, when they were made.
-    if (codes.shared.size() > highest) {
+    // The draw's shared screen vertices, when they were made (for every
+    // processed vertex, so for every one the piece names).
+    if (vertexCount != 0 && codes.shared.size() == vertexCount) {
         ScreenPrimitiveBuilder builder(vertices, order, settings, codes, VertexSharing{}, out);
         builder.UseSharedVertices(codes.shared.data(), codes.sharedValid.data());
         for (size_t i = 0; i < primitiveCount; ++i) builder.Triangle(primitives[i]);
@@ -543,10 +571,11 @@ void BuildScreenTrianglePiece(const ProcessedVertex* vertices, const uint32_t* o
     // (all kNone between pieces: the entries set are reset after the
     // piece). A piece whose span is too wide for the table maps every
     // corner on its own: the values are the same, there are only more.
-    uint32_t lowest = UINT32_MAX;
+    uint32_t lowest = UINT32_MAX, highest = 0;
     for (size_t i = 0; i < primitiveCount; ++i) {
         const uint32_t* corner = primitives[i].vertex;
         lowest = std::min({lowest, order[corner[0]], order[corner[1]], order[corner[2]]});
+        highest = std::max({highest, order[corner[0]], order[corner[1]], order[corner[2]]});
     }
     constexpr uint32_t kMaxSharedSpan = 1u << 18;
     thread_local std::vector<uint32_t> screenIndex;

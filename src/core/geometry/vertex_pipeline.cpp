@@ -179,7 +179,7 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
     const uint64_t span = uint64_t(highestIndex - lowestIndex) + 1;
 
     // Scratch kept per thread for the next draw (a draw never runs inside
-    // another on the same thread); a large draw's is given back below.
+    // another on the same thread); see below for when it is given back.
     thread_local std::vector<int64_t> indices;
     thread_local std::vector<uint32_t> slotOf;
     indices.clear();
@@ -187,8 +187,10 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
         // The usual case (a mesh's indices cover a compact range): mark the
         // vertices used, process each once, map draw vertices to them.
         slotOf.assign(span, kOutOfRangeIndex);
+#pragma GCC unroll 4
         for (int64_t index : sequence) slotOf[size_t(index - lowest)] = 0;
         uint32_t next = 0;
+        indices.reserve(span);
         for (uint64_t offset = 0; offset < span; ++offset) {
             if (slotOf[offset] != 0) continue;
             slotOf[offset] = next++;
@@ -198,9 +200,18 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
         // slotOf is this thread's (thread_local): the workers get its data.
         const uint32_t* slots = slotOf.data();
         uint32_t* order = out->order.data();
-        forEachTask([&](size_t first, size_t stop) {
-            for (size_t i = first; i < stop; ++i) order[i] = slots[size_t(sequence[i] - lowest)];
-        });
+        if (next == span) {
+            // Every vertex of the range is used (a mesh's usual index
+            // list): the slot of index - lowest is index - lowest itself.
+            forEachTask([&](size_t first, size_t stop) {
+                for (size_t i = first; i < stop; ++i) order[i] = uint32_t(sequence[i] - lowest);
+            });
+        } else {
+            forEachTask([&](size_t first, size_t stop) {
+#pragma GCC unroll 4
+                for (size_t i = first; i < stop; ++i) order[i] = slots[size_t(sequence[i] - lowest)];
+            });
+        }
     } else {
         // Scattered indices: process per draw vertex, without sharing.
         indices = sequence;
@@ -210,9 +221,15 @@ void ProcessDrawVertices(const VertexSource& source, const FfVertexSetup& setup,
     out->processed.resize(indices.size());
     out->valid.resize(indices.size());
     ProcessVertexList(source, setup, indices, out);
+    // Kept while the draws use a good part of it (the same large mesh
+    // frame after frame would otherwise allocate and fault its megabytes in
+    // again every frame), given back after a draw that uses less than a
+    // quarter of a large one.
     constexpr size_t kKeptEntries = 1u << 16;
-    if (indices.capacity() > kKeptEntries) std::vector<int64_t>().swap(indices);
-    if (slotOf.capacity() > kKeptEntries) std::vector<uint32_t>().swap(slotOf);
+    if (indices.capacity() > kKeptEntries && indices.size() * 4 < indices.capacity())
+        std::vector<int64_t>().swap(indices);
+    if (slotOf.capacity() > kKeptEntries && slotOf.size() * 4 < slotOf.capacity())
+        std::vector<uint32_t>().swap(slotOf);
 }
 
 void DropPrimitivesWithInvalidVertices(const DrawVertices& vertices, std::vector<AssembledPrimitive>* primitives,
