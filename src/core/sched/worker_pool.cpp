@@ -1,6 +1,11 @@
 #include "core/sched/worker_pool.h"
 
+#include <chrono>
 #include <cstdlib>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace soft9 {
 
@@ -16,6 +21,24 @@ void RunInline(unsigned count, const std::function<void(unsigned)>& task) {
     t_insideTask = true;
     for (unsigned i = 0; i < count; ++i) task(i);
     t_insideTask = wasInside;
+}
+
+// How long a thread spins on its condition before it waits: about the gap
+// between two jobs of a draw (a few microseconds) several times over, and
+// short against a frame, so an idle pool sleeps almost at once.
+constexpr std::chrono::microseconds kSpin{50};
+
+// Spins until ready() or kSpin has passed; returns ready().
+template <class Ready>
+bool SpinFor(Ready ready) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (unsigned i = 1;; ++i) {
+        if (ready()) return true;
+#if defined(__SSE2__)
+        _mm_pause();
+#endif
+        if (i % 64 == 0 && std::chrono::steady_clock::now() >= until) return ready();
+    }
 }
 }  // namespace
 
@@ -77,6 +100,7 @@ void WorkerPool::StopWorkers() {
 void WorkerPool::WorkerLoop() {
     unsigned long long seen = 0;
     for (;;) {
+        SpinFor([&] { return publishedGeneration_.load(std::memory_order_acquire) != seen; });
         {
             std::unique_lock<std::mutex> lock(stateMutex_);
             wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
@@ -105,6 +129,7 @@ void WorkerPool::RunTasks() {
         {
             std::lock_guard<std::mutex> lock(stateMutex_);
             last = ++tasksFinished_ == taskCount_;
+            if (last) jobFinished_.store(true, std::memory_order_release);
         }
         if (last) done_.notify_all();
     }
@@ -128,9 +153,12 @@ void WorkerPool::ParallelFor(unsigned count, const std::function<void(unsigned)>
         nextTask_ = 0;
         tasksFinished_ = 0;
         ++generation_;
+        jobFinished_.store(false, std::memory_order_relaxed);
+        publishedGeneration_.store(generation_, std::memory_order_release);
     }
     wake_.notify_all();
     RunTasks();
+    SpinFor([&] { return jobFinished_.load(std::memory_order_acquire); });
     std::unique_lock<std::mutex> lock(stateMutex_);
     done_.wait(lock, [&] { return tasksFinished_ == taskCount_; });
     task_ = nullptr;

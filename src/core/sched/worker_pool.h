@@ -6,6 +6,7 @@
 // a time, and results do not depend on the thread count.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -56,6 +57,14 @@ private:
     unsigned nextTask_ = 0;
     unsigned tasksFinished_ = 0;
     unsigned long long generation_ = 0;
+
+    // Copies of generation_ and of "the current job's tasks have all
+    // finished", written under stateMutex_ and read without it by the
+    // short spins before a wait (SpinFor): a frame runs hundreds of jobs in
+    // quick succession, and a worker put to sleep between them costs a
+    // futex call to wake and its scheduling latency for each.
+    std::atomic<unsigned long long> publishedGeneration_{0};
+    std::atomic<bool> jobFinished_{true};
 };
 
 }  // namespace soft9
