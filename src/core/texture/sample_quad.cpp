@@ -621,8 +621,8 @@ template <class Fetcher>
 
 // Whether `kept` holds plans made under s's LOD state for this call
 // (PlanUniformQuads reads nothing else of s), and keeping that state.
-inline bool SameBatchPlanState(const SampleBatchPlans& kept, const SamplerSetup& s, unsigned quadCount, uint32_t quadMask,
-                        LodInput lodInput) {
+inline bool SameBatchPlanState(const SampleBatchPlans& kept, const SamplerSetup& s, unsigned quadCount,
+                               uint32_t quadMask, LodInput lodInput) {
     return kept.valid && kept.quadCount == quadCount && kept.quadMask == quadMask && kept.lodInput == lodInput &&
            kept.needsLod == s.needsLod && kept.mip == s.mip && kept.firstLevel == s.firstLevel &&
            kept.lastLevel == s.lastLevel && std::memcmp(kept.baseSize, s.baseSize, sizeof kept.baseSize) == 0 &&
