@@ -100,18 +100,9 @@ uint64_t ShadeOneRasterQuadWith(const PixelPipelineSetup& setup, const TriangleI
     __m128 vr = PlaneAt(*diffuse[0], x, y), vg = PlaneAt(*diffuse[1], x, y), vb = PlaneAt(*diffuse[2], x, y),
            va = PlaneAt(*diffuse[3], x, y);
     __m128 inverseQ = _mm_set1_ps(1.0f);
-    if constexpr (!UnitWeight) {
-        inverseQ = _mm_div_ps(_mm_set1_ps(1.0f), _mm_max_ps(PlaneAt(planes.weight, x, y),
-                                                            _mm_set1_ps(planes.minimumWeight)));
-        vr = _mm_mul_ps(vr, inverseQ);
-        vg = _mm_mul_ps(vg, inverseQ);
-        vb = _mm_mul_ps(vb, inverseQ);
-        va = _mm_mul_ps(va, inverseQ);
-    }
-    vr = SaturateLanes(vr);
-    vg = SaturateLanes(vg);
-    vb = SaturateLanes(vb);
-    va = SaturateLanes(va);
+    if constexpr (!UnitWeight)
+        inverseQ = FillInverseWeight(PlaneAt(planes.weight, x, y), _mm_set1_ps(planes.minimumWeight));
+    FillDiffuseColor<UnitWeight>(inverseQ, vr, vg, vb, va);
     if constexpr (Extras) {
         if (specular) {
             const auto interpolate = [&](const AttributePlane& plane) {
@@ -185,20 +176,8 @@ uint64_t ShadeRasterQuadsWith(const PixelPipelineSetup& setup, const TriangleInt
         }
         __m128 vr = r.At(x), vg = g.At(x), vb = b.At(x), va = a.At(x);
         __m128 inverseQ = one;
-        if constexpr (!UnitWeight) {
-            // InterpolatePerspective: q clamped to minimumWeight (q > min ?
-            // q : min is MAXPS(q, min)), then v * (1 / q).
-            inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x), minimumWeight));
-            vr = _mm_mul_ps(vr, inverseQ);
-            vg = _mm_mul_ps(vg, inverseQ);
-            vb = _mm_mul_ps(vb, inverseQ);
-            va = _mm_mul_ps(va, inverseQ);
-        }
-        // ColorsFromVarying's saturation (the selection's clamp leaves it).
-        vr = SaturateLanes(vr);
-        vg = SaturateLanes(vg);
-        vb = SaturateLanes(vb);
-        va = SaturateLanes(va);
+        if constexpr (!UnitWeight) inverseQ = FillInverseWeight(weight.At(x), minimumWeight);
+        FillDiffuseColor<UnitWeight>(inverseQ, vr, vg, vb, va);
         if constexpr (Extras) {
             if (specular) {
                 const auto interpolate = [&](const FillPlaneLanes& lanes) {

@@ -113,20 +113,13 @@ __attribute__((target("avx2"))) uint64_t ShadePairs(const PixelPipelineSetup& se
         // One quad: the SSE2 form's steps (MergeFillQuad).
         const __m128 x = FillPixelX(quad.x, planes.originX);
         __m128 r = color[0].At(x), g = color[1].At(x), b = color[2].At(x), a = color[3].At(x);
-        if constexpr (!UnitWeight) {
-            const __m128 inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(x), minimumWeight));
-            r = _mm_mul_ps(r, inverseQ);
-            g = _mm_mul_ps(g, inverseQ);
-            b = _mm_mul_ps(b, inverseQ);
-            a = _mm_mul_ps(a, inverseQ);
-        }
+        FillDiffuseColor<UnitWeight>(UnitWeight ? one : FillInverseWeight(weight.At(x), minimumWeight), r, g, b, a);
         QuadMask written = live;
         if constexpr (Tests) {
             written = TestQuad(setup, primitive, z, readsZ, quad, live, x);
             if (!written) continue;
         }
-        MergeOne<HasAlpha, Blend, false>(row0, pitch, written, SaturateLanes(r), SaturateLanes(g), SaturateLanes(b),
-                                         SaturateLanes(a));
+        MergeOne<HasAlpha, Blend, false>(row0, pitch, written, r, g, b, a);
         passed += unsigned(__builtin_popcount(written));
     }
     return counting ? passed : 0;

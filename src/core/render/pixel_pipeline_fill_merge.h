@@ -83,6 +83,29 @@ struct FillPlaneLanes {
     __m128 At(__m128 x) const { return _mm_add_ps(_mm_add_ps(atOrigin, _mm_mul_ps(ddx, x)), row); }
 };
 
+// InterpolatePerspective's 1 / q at the pixels: q clamped to minimumWeight
+// (q > min ? q : min is MAXPS(q, min)), then 1 / q.
+inline __m128 FillInverseWeight(__m128 q, __m128 minimumWeight) {
+    return _mm_div_ps(_mm_set1_ps(1.0f), _mm_max_ps(q, minimumWeight));
+}
+
+// The interpolated diffuse color as ColorsFromVarying gives it: v * (1 / q)
+// (not where UnitWeight: q is 1), then saturated (the one-stage
+// selection's clamp leaves a saturated value as it is).
+template <bool UnitWeight>
+[[gnu::always_inline]] inline void FillDiffuseColor(__m128 inverseQ, __m128& r, __m128& g, __m128& b, __m128& a) {
+    if constexpr (!UnitWeight) {
+        r = _mm_mul_ps(r, inverseQ);
+        g = _mm_mul_ps(g, inverseQ);
+        b = _mm_mul_ps(b, inverseQ);
+        a = _mm_mul_ps(a, inverseQ);
+    }
+    r = SaturateLanes(r);
+    g = SaturateLanes(g);
+    b = SaturateLanes(b);
+    a = SaturateLanes(a);
+}
+
 // Pixel i of a quad is (x + (i & 1), y + (i >> 1)) relative to the planes'
 // origin: dx + 0 is dx bit for bit (a converted integer is never -0), so
 // these are InterpolateQuad's {dx, dx + 1, dx, dx + 1} and {dy, dy, dy + 1,

@@ -551,7 +551,7 @@ template <bool HasAlpha, bool Blend, bool AlphaOne, bool UnitWeight, bool Tests,
         // InterpolatePerspective: q clamped to minimumWeight (MAXPS(q, min)),
         // then v * (1 / q).
         p.inverseQ = one;
-        if constexpr (!UnitWeight) p.inverseQ = _mm_div_ps(one, _mm_max_ps(weight.At(p.x), minimumWeight));
+        if constexpr (!UnitWeight) p.inverseQ = FillInverseWeight(weight.At(p.x), minimumWeight);
         for (unsigned i = 0; i < stageCount; ++i) {
             const FillStage& stage = cascade.stage(i);
             if (!stage.sampler || stage.coordinatesOf >= 0) continue;
